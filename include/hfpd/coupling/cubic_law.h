@@ -1,0 +1,23 @@
+// hfpd: the paper's cubic law, k_f = a^2/12 (Eq. 2.2.8).
+#ifndef hfpd_cubic_law_h
+#define hfpd_cubic_law_h
+
+#include <hfpd/coupling/permeability_law.h>
+
+namespace hfpd
+{
+  /// Parallel-plate flow in a crack of aperture a: k_f = a^2/12. Applied to a
+  /// whole element row, the element carries the transmissivity h a^2/12 of a
+  /// crack as wide as the element, which is what paper Ex. 2 assumes.
+  class CubicLaw : public PermeabilityLaw
+  {
+  public:
+    double
+    permeability(const double aperture, const double) const override
+    {
+      return aperture * aperture / 12.;
+    }
+  };
+} // namespace hfpd
+
+#endif

@@ -1,0 +1,28 @@
+// hfpd: how a crack's aperture becomes the permeability of a fracture
+// element. A small swappable class, chosen by name in the .prm file.
+#ifndef hfpd_permeability_law_h
+#define hfpd_permeability_law_h
+
+#include <memory>
+#include <string>
+
+namespace hfpd
+{
+  class PermeabilityLaw
+  {
+  public:
+    virtual ~PermeabilityLaw() = default;
+
+    /// Fracture permeability k_f [m^2] of an element of width h [m] crossed
+    /// by a crack of aperture a [m].
+    virtual double
+    permeability(const double aperture, const double element_width) const = 0;
+
+    /// The laws by their .prm names: 'cubic law' and
+    /// 'cubic law per element width'.
+    static std::unique_ptr<PermeabilityLaw>
+    create(const std::string &name);
+  };
+} // namespace hfpd
+
+#endif

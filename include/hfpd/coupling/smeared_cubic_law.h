@@ -1,0 +1,23 @@
+// hfpd: the cubic law smeared over an element: k_f = a^3/(12 h).
+#ifndef hfpd_smeared_cubic_law_h
+#define hfpd_smeared_cubic_law_h
+
+#include <hfpd/coupling/permeability_law.h>
+
+namespace hfpd
+{
+  /// A crack of aperture a smeared over an element of width h: k_f h equals
+  /// the crack's transmissivity a^3/12, independent of the mesh.
+  class SmearedCubicLaw : public PermeabilityLaw
+  {
+  public:
+    double
+    permeability(const double aperture,
+                 const double element_width) const override
+    {
+      return aperture * aperture * aperture / (12. * element_width);
+    }
+  };
+} // namespace hfpd
+
+#endif

@@ -1,0 +1,150 @@
+// hfpd: Darcy flow of the pore fluid on Q1 elements (paper Sect. 3.1, 3.3).
+//
+// Sign convention (paper erratum E10): the fluid mass balance is
+//   S dp/dt + H p = f,
+// with f the volume of fluid *entering* the domain per unit time (point
+// sources with positive rate, inflow through flux boundaries). Injection
+// therefore raises p. The theta scheme of Eq. 3.3.2 in this convention is
+//   (S + theta dt H) p^{n+1} = (S - (1 - theta) dt H) p^n
+//                              + dt (theta f^{n+1} + (1 - theta) f^n).
+#ifndef hfpd_darcy_flow_h
+#define hfpd_darcy_flow_h
+
+#include <deal.II/base/index_set.h>
+#include <deal.II/distributed/tria.h>
+#include <deal.II/dofs/dof_handler.h>
+#include <deal.II/fe/fe_q.h>
+#include <deal.II/fe/fe_values.h>
+#include <deal.II/lac/affine_constraints.h>
+#include <deal.II/lac/full_matrix.h>
+#include <deal.II/lac/trilinos_precondition.h>
+#include <deal.II/lac/trilinos_solver.h>
+#include <deal.II/lac/trilinos_sparse_matrix.h>
+#include <deal.II/lac/trilinos_vector.h>
+
+#include <hfpd/coupling/damage_permeability_coupling.h>
+#include <hfpd/parameters.h>
+#include <hfpd/scene.h>
+
+#include <memory>
+
+namespace hfpd
+{
+  using namespace dealii;
+
+  template <int dim>
+  class DarcyFlow
+  {
+  public:
+    DarcyFlow(const Scene<dim>                                &scene,
+              const Parameters                                &prm,
+              const parallel::distributed::Triangulation<dim> &tria);
+
+    /// Distribute DoFs, build the sparsity pattern and vectors, locate the
+    /// point sources.
+    void
+    setup();
+
+    /// What one step did, for statistics.csv.
+    struct StepReport
+    {
+      unsigned int linear_iterations = 0;
+      double       injected          = 0; // sources + flux sides, this step
+      double       boundary_inflow   = 0; // through pressure sides
+      double       stored_change     = 0; // int s (p^{n+1} - p^n)
+      double       balance_residual  = 0; // sum of free-row residuals
+    };
+
+    /// Advance the pressure from @p time to @p time + @p dt with the element
+    /// properties of @p coupling. The matrix and its preconditioner are
+    /// rebuilt only if @p properties_changed or dt changed. Throws
+    /// NumericalError if the solver fails or the solution is not finite.
+    StepReport
+    advance(const double                           time,
+            const double                           dt,
+            const DamagePermeabilityCoupling<dim> &coupling,
+            const bool                             properties_changed);
+
+    /// int s p dOmega with the current properties.
+    double
+    stored_volume(const DamagePermeabilityCoupling<dim> &coupling) const;
+
+    const DoFHandler<dim> &
+    dof_handler() const
+    {
+      return dofs;
+    }
+
+    /// Ghosted pressure at the last completed step.
+    const TrilinosWrappers::MPI::Vector &
+    pressure() const
+    {
+      return solution;
+    }
+
+    const IndexSet &
+    locally_relevant_dofs() const
+    {
+      return relevant;
+    }
+
+  private:
+    void
+    make_constraints(const double time);
+    void
+    assemble(const double                           time,
+             const double                           dt,
+             const DamagePermeabilityCoupling<dim> &coupling,
+             const bool                             with_matrix);
+    unsigned int
+    solve();
+    StepReport
+    balance(const double                           time,
+            const double                           dt,
+            const DamagePermeabilityCoupling<dim> &coupling) const;
+    void
+    check_finite(const double time) const;
+    /// dt-weighted inflow through the flux sides of @p cell, added to @p local.
+    void
+    add_boundary_inflow(const typename DoFHandler<dim>::active_cell_iterator &cell,
+                        const double       time,
+                        const double       dt,
+                        FEFaceValues<dim> &face_values,
+                        Vector<double>    &local) const;
+    /// dt-weighted volume injected by source @p source over the step.
+    double
+    source_volume(const unsigned int source,
+                  const double       time,
+                  const double       dt) const;
+
+    const Scene<dim>                                &scene;
+    const Parameters                                &prm;
+    const parallel::distributed::Triangulation<dim> &tria;
+    MPI_Comm                                         comm;
+    FE_Q<dim>                                        fe;
+    DoFHandler<dim>                                  dofs;
+    IndexSet                                         owned, relevant;
+    AffineConstraints<double>                        constraints;
+
+    TrilinosWrappers::SparseMatrix                   system_matrix;
+    TrilinosWrappers::MPI::Vector                    system_rhs;
+    TrilinosWrappers::MPI::Vector                    solution;     // ghosted
+    TrilinosWrappers::MPI::Vector                    old_solution; // ghosted
+    std::unique_ptr<TrilinosWrappers::PreconditionAMG> amg;
+    std::unique_ptr<TrilinosWrappers::SolverDirect>    direct;
+    double                                           matrix_dt = -1;
+
+    FullMatrix<double> mass, stiffness; // unit-coefficient element matrices
+
+    /// A point source on this rank: its cell's DoFs and shape values.
+    struct LocatedSource
+    {
+      unsigned int                         index;
+      std::vector<types::global_dof_index> dof_indices;
+      std::vector<double>                  shape_values;
+    };
+    std::vector<LocatedSource> located_sources;
+  };
+} // namespace hfpd
+
+#endif

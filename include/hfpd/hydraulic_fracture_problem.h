@@ -1,0 +1,110 @@
+// hfpd: the scene driver. Owns the mesh, the PD nodes, the coupling and the
+// flow solver; runs the time loop and writes the results. Read it like a
+// deal.II tutorial step: source/hydraulic_fracture_problem.cc.
+#ifndef hfpd_hydraulic_fracture_problem_h
+#define hfpd_hydraulic_fracture_problem_h
+
+#include <deal.II/base/conditional_ostream.h>
+#include <deal.II/base/parameter_handler.h>
+#include <deal.II/base/timer.h>
+#include <deal.II/distributed/tria.h>
+#include <deal.II/lac/trilinos_vector.h>
+
+#include <hfpd/coupling/damage_permeability_coupling.h>
+#include <hfpd/flow/darcy_flow.h>
+#include <hfpd/output/csv_file.h>
+#include <hfpd/output/point_evaluator.h>
+#include <hfpd/parameters.h>
+#include <hfpd/peridynamics/peridynamic_solid.h>
+#include <hfpd/scene.h>
+
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace hfpd
+{
+  using namespace dealii;
+
+  template <int dim>
+  class HydraulicFractureProblem
+  {
+  public:
+    /// Builds and validates the scene; throws InputError before anything is
+    /// written.
+    HydraulicFractureProblem(const Parameters       &prm,
+                             const ParameterHandler &prm_handler,
+                             const MPI_Comm          comm);
+
+    /// Runs the scene kind named in 'Scene/Kind'.
+    void
+    run();
+
+  private:
+    void
+    setup();
+    void
+    prepare_verification();
+    void
+    open_output();
+    void
+    run_flow_only();
+    void
+    update_damage_field();
+    void
+    write_vtu(const double time);
+    void
+    record_step(const unsigned int step,
+                const double       time,
+                const double       dt,
+                const typename DarcyFlow<dim>::StepReport &report);
+    void
+    record_samples(const double time);
+    void
+    print_verification_summary() const;
+    bool
+    is_quiet() const
+    {
+      return prm.output.screen == "quiet";
+    }
+
+    const Parameters                          &prm;
+    const ParameterHandler                    &prm_handler;
+    MPI_Comm                                   comm;
+    ConditionalOStream                         pcout;
+    TimerOutput                                timer;
+    Scene<dim>                                 scene;
+    parallel::distributed::Triangulation<dim>  tria;
+    DarcyFlow<dim>                             flow;
+    DamagePermeabilityCoupling<dim>            coupling;
+    std::unique_ptr<PeridynamicSolid<dim>>     solid;
+    TrilinosWrappers::MPI::Vector              node_damage; // ghosted
+    bool                                       properties_changed = true;
+
+    // Output.
+    std::string                                output_dir;
+    std::vector<std::pair<double, std::string>> solution_records, node_records;
+    unsigned int                               vtu_counter = 0;
+    CsvFile                                    statistics, probes, verification;
+    std::unique_ptr<PointEvaluator<dim>>       probe_evaluator;
+    std::vector<std::unique_ptr<PointEvaluator<dim>>> line_evaluators;
+    double injected = 0, boundary_inflow = 0, initial_storage = 0;
+
+    // Verification against an exact solution (paper Ex. 2).
+    struct VerificationTime
+    {
+      double T_d, time;
+      double max_error = -1;
+    };
+    std::vector<VerificationTime>        verification_times;
+    std::unique_ptr<PointEvaluator<dim>> verification_evaluator;
+    double                               crack_length = 0;
+  };
+
+  /// Peak resident memory summed over the ranks [bytes].
+  double
+  peak_memory_over_ranks(const MPI_Comm comm);
+} // namespace hfpd
+
+#endif

@@ -1,0 +1,185 @@
+// hfpd: the parameters of a scene, one struct per subsection of the .prm file.
+//
+// Each struct declares its entries (with documentation, default and allowed
+// range through deal.II's Patterns) and parses them back. Geometric entries
+// (points, segments) are kept as text here and turned into points by
+// Scene<dim>, which knows the dimension and validates them against the domain.
+#ifndef hfpd_parameters_h
+#define hfpd_parameters_h
+
+#include <deal.II/base/parameter_handler.h>
+
+#include <hfpd/errors.h>
+
+#include <array>
+#include <ostream>
+#include <string>
+#include <vector>
+
+namespace hfpd
+{
+  using dealii::ParameterHandler;
+
+  struct SceneParameters
+  {
+    std::string kind;
+    std::string output_directory;
+    static void declare(ParameterHandler &prm);
+    void        parse(ParameterHandler &prm);
+  };
+
+  struct GeometryParameters
+  {
+    std::string lower_left;
+    std::string upper_right;
+    double      grid_spacing;
+    static void declare(ParameterHandler &prm);
+    void        parse(ParameterHandler &prm);
+  };
+
+  struct CrackParameters
+  {
+    std::string initial_cracks;
+    std::string natural_cracks;
+    static void declare(ParameterHandler &prm);
+    void        parse(ParameterHandler &prm);
+  };
+
+  struct PeridynamicParameters
+  {
+    double horizon_ratio;
+    static void declare(ParameterHandler &prm);
+    void        parse(ParameterHandler &prm);
+  };
+
+  /// Material properties, named as in the paper's tables.
+  struct MaterialParameters
+  {
+    double      youngs_modulus;
+    double      poissons_ratio;
+    double      biot_coefficient;
+    double      porosity;
+    double      permeability;
+    double      fluid_bulk_modulus;
+    double      fluid_viscosity;
+    std::string storage_model;
+    double      storage_coefficient;
+    static void declare(ParameterHandler &prm);
+    void        parse(ParameterHandler &prm);
+  };
+
+  struct FractureFlowParameters
+  {
+    std::string permeability_law;
+    double      aperture;
+    double      c1;
+    double      c2;
+    static void declare(ParameterHandler &prm);
+    void        parse(ParameterHandler &prm);
+  };
+
+  /// Flow condition on one side of the box.
+  struct SideFlowCondition
+  {
+    std::string type;       // "flux" or "pressure"
+    std::string expression; // function of x, y, (z,) t
+  };
+
+  struct FlowBoundaryParameters
+  {
+    static constexpr std::array<const char *, 6> side_names = {
+      {"Left", "Right", "Bottom", "Top", "Front", "Back"}};
+    std::array<SideFlowCondition, 6> sides;
+    static void                      declare(ParameterHandler &prm);
+    void                             parse(ParameterHandler &prm);
+  };
+
+  struct InjectionParameters
+  {
+    std::string points;
+    std::string rates;
+    static void declare(ParameterHandler &prm);
+    void        parse(ParameterHandler &prm);
+  };
+
+  struct TimeParameters
+  {
+    double end_time;
+    double time_step;
+    double theta;
+    static void declare(ParameterHandler &prm);
+    void        parse(ParameterHandler &prm);
+  };
+
+  struct LinearSolverParameters
+  {
+    std::string  type;
+    double       relative_tolerance;
+    unsigned int max_iterations;
+    static void  declare(ParameterHandler &prm);
+    void         parse(ParameterHandler &prm);
+  };
+
+  struct OutputParameters
+  {
+    std::string         screen;
+    bool                write_vtu;
+    unsigned int        interval;
+    bool                timing;
+    std::string         probe_points;
+    std::string         sample_lines;
+    std::vector<double> sample_times;
+    static void         declare(ParameterHandler &prm);
+    void                parse(ParameterHandler &prm);
+  };
+
+  struct VerificationParameters
+  {
+    std::string         exact_solution;
+    double              reference_pressure;
+    std::vector<double> dimensionless_times;
+    unsigned int        n_points;
+    double              tolerance;
+    static void         declare(ParameterHandler &prm);
+    void                parse(ParameterHandler &prm);
+  };
+
+  struct Parameters
+  {
+    unsigned int           dimension;
+    SceneParameters        scene;
+    GeometryParameters     geometry;
+    CrackParameters        cracks;
+    PeridynamicParameters  peridynamics;
+    MaterialParameters     material;
+    FractureFlowParameters fracture;
+    FlowBoundaryParameters flow_boundary;
+    InjectionParameters    injection;
+    TimeParameters         time;
+    LinearSolverParameters linear_solver;
+    OutputParameters       output;
+    VerificationParameters verification;
+
+    static void declare(ParameterHandler &prm);
+    void        parse(ParameterHandler &prm);
+
+    /// Declare everything, read @p filename and parse it. Any unknown entry,
+    /// malformed or out-of-range value throws InputError naming the file,
+    /// the line, the entry, the value and the allowed pattern.
+    void read(ParameterHandler &prm, const std::string &filename);
+    /// Print every declared entry with its documentation, default and
+    /// allowed values, in .prm syntax (hfpd --print-parameters).
+    static void
+    print_documented(ParameterHandler &prm, std::ostream &out);
+
+    /// The same from text (used by the tests).
+    void read_from_string(ParameterHandler  &prm,
+                          const std::string &text,
+                          const std::string &name = "input");
+  };
+
+  /// The scene kinds hfpd knows; later issues add to this list.
+  const std::vector<std::string> &scene_kinds();
+} // namespace hfpd
+
+#endif

@@ -1,0 +1,42 @@
+// hfpd: the bond families of the PD nodes, as flat arrays in CSR form.
+#ifndef hfpd_bond_families_h
+#define hfpd_bond_families_h
+
+#include <cstdint>
+#include <vector>
+
+namespace hfpd
+{
+  /// Full, two-sided families of the locally owned nodes, built once in the
+  /// reference configuration. Node i's bonds are [offsets[i], offsets[i+1]).
+  /// Structure of arrays in spatial (cell) order: the bond loops stream
+  /// through them (random node order is about 8x slower).
+  struct BondFamilies
+  {
+    std::vector<std::uint64_t> offsets;   // n_owned + 1
+    std::vector<std::int32_t>  neighbour; // local index: owned, then halo
+    std::vector<double>        length;    // |xi| in the reference state
+    std::vector<double>        weighted_volume; // w(|xi|) V_j
+    std::vector<std::uint8_t>  broken;    // 1 once the bond has failed
+
+    std::size_t
+    n_nodes() const
+    {
+      return offsets.empty() ? 0 : offsets.size() - 1;
+    }
+
+    std::size_t
+    n_bonds() const
+    {
+      return neighbour.size();
+    }
+
+    unsigned int
+    family_size(const std::size_t i) const
+    {
+      return offsets[i + 1] - offsets[i];
+    }
+  };
+} // namespace hfpd
+
+#endif

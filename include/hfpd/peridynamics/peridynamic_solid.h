@@ -1,0 +1,96 @@
+// hfpd: the peridynamic solid. This part holds the PD nodes (deal.II
+// particles at the Q1 vertices), their bond families across MPI ranks and
+// the nodal damage of Eq. 1.13.4. Forces and quasi-static solvers build on
+// these families.
+#ifndef hfpd_peridynamic_solid_h
+#define hfpd_peridynamic_solid_h
+
+#include <deal.II/base/mpi.h>
+#include <deal.II/dofs/dof_handler.h>
+#include <deal.II/fe/mapping_q.h>
+#include <deal.II/lac/trilinos_vector.h>
+#include <deal.II/particles/particle_handler.h>
+
+#include <hfpd/peridynamics/bond_families.h>
+#include <hfpd/peridynamics/node_halo.h>
+#include <hfpd/scene.h>
+
+#include <vector>
+
+namespace hfpd
+{
+  using namespace dealii;
+
+  template <int dim>
+  class PeridynamicSolid
+  {
+  public:
+    /// @p node_dofs is a scalar Q1 DoFHandler: one PD node per vertex, whose
+    /// DoF index is the node's global index (particle id).
+    PeridynamicSolid(const Scene<dim>      &scene,
+                     const DoFHandler<dim> &node_dofs,
+                     const MPI_Comm         comm);
+
+    /// Create the particles, node volumes, halo and families; break the
+    /// bonds that cross initial or natural cracks.
+    void
+    setup();
+
+    /// Nodal damage phi_i = 1 - sum_j w V_j mu_ij / sum_j w V_j (Eq. 1.13.4)
+    /// with the Gaussian influence function w = exp(-|xi|^2/delta^2).
+    void
+    update_damage();
+
+    /// Copy the owned nodes' damage into a Q1 vector (owned entries only;
+    /// the caller compresses and ghosts it).
+    void
+    copy_damage_to(TrilinosWrappers::MPI::Vector &node_field) const;
+
+    std::size_t
+    n_owned_nodes() const
+    {
+      return position.size() - halo.position.size();
+    }
+
+    types::global_dof_index
+    n_global_bonds() const;
+
+    const BondFamilies &
+    families() const
+    {
+      return bonds;
+    }
+
+    const Particles::ParticleHandler<dim> &
+    particles() const
+    {
+      return particle_handler;
+    }
+
+    /// Position, global index and volume of local node i (owned nodes
+    /// first, then the halo).
+    std::vector<Point<dim>>              position;
+    std::vector<types::global_dof_index> global_index;
+    std::vector<double>                  volume;
+    /// Damage of the owned nodes.
+    std::vector<double> damage;
+
+  private:
+    void
+    create_particles();
+    void
+    compute_volumes();
+    void
+    build_families();
+
+    const Scene<dim>                &scene;
+    const DoFHandler<dim>           &node_dofs;
+    MPI_Comm                         comm;
+    MappingQ<dim>                    mapping;
+    Particles::ParticleHandler<dim>  particle_handler;
+    NodeHalo<dim>                    halo;
+    BondFamilies                     bonds;
+  };
+} // namespace hfpd
+
+#endif

@@ -1,0 +1,26 @@
+// hfpd: which rank evaluates a field at a point, and where in its cell.
+#ifndef hfpd_point_locator_h
+#define hfpd_point_locator_h
+
+#include <deal.II/dofs/dof_handler.h>
+
+#include <optional>
+#include <utility>
+
+namespace hfpd
+{
+  using namespace dealii;
+
+  /// The cell (and reference point) that contains @p p, if this rank owns
+  /// it. Of all cells that contain p (several where p lies on a face or
+  /// vertex) the one with the smallest CellId is chosen: every rank that
+  /// owns one of them sees all of them (as owned or ghost cells), so exactly
+  /// one rank answers and a point on a partition boundary is not counted
+  /// twice.
+  template <int dim>
+  std::optional<
+    std::pair<typename DoFHandler<dim>::active_cell_iterator, Point<dim>>>
+  locate_in_owned_cell(const DoFHandler<dim> &dofs, const Point<dim> &p);
+} // namespace hfpd
+
+#endif

@@ -1,0 +1,88 @@
+// hfpd: the scene of a run: the box, its mesh, cracks, boundary conditions,
+// sources, probes and sample lines, validated against each other.
+#ifndef hfpd_scene_h
+#define hfpd_scene_h
+
+#include <deal.II/base/function_parser.h>
+#include <deal.II/base/point.h>
+#include <deal.II/distributed/tria.h>
+
+#include <hfpd/line_segment.h>
+#include <hfpd/parameters.h>
+
+#include <array>
+#include <memory>
+#include <vector>
+
+namespace hfpd
+{
+  using namespace dealii;
+
+  template <int dim>
+  class Scene
+  {
+  public:
+    /// Parse the geometric entries of @p prm and check the scene for
+    /// consistency; throws InputError with the entry and value at fault.
+    explicit Scene(const Parameters &prm);
+
+    /// A uniform mesh of spacing dx on a p4est triangulation: a coarse mesh
+    /// refined globally as often as the cell counts allow (p4est is much
+    /// faster with few coarse cells). Boundary ids: 0 left (x-), 1 right,
+    /// 2 bottom (y-), 3 top, 4 front (z-), 5 back.
+    void
+    create_mesh(parallel::distributed::Triangulation<dim> &tria) const;
+
+    bool
+    contains(const Point<dim> &p, const double tolerance = 1e-10) const;
+
+    /// Whether the bond p-q crosses any initial or natural crack.
+    bool
+    bond_is_cut(const Point<dim> &p, const Point<dim> &q) const;
+
+    bool
+    has_cracks() const
+    {
+      return !initial_cracks.empty() || !natural_cracks.empty();
+    }
+
+    struct FlowSide
+    {
+      bool                                   prescribed_pressure = false;
+      std::shared_ptr<FunctionParser<dim>>   value; // of x, (y, z,) t
+    };
+
+    struct Source
+    {
+      Point<dim>                           location;
+      std::shared_ptr<FunctionParser<1>>   rate; // of t
+    };
+
+    struct SampleLine
+    {
+      Point<dim>   start;
+      Point<dim>   end;
+      unsigned int n_points;
+    };
+
+    Point<dim>                       lower_left;
+    Point<dim>                       upper_right;
+    double                           dx;
+    std::array<unsigned int, dim>    n_cells;
+    double                           horizon;
+    std::vector<LineSegment>         initial_cracks;
+    std::vector<LineSegment>         natural_cracks;
+    std::array<FlowSide, 2 * dim>    flow_sides;
+    std::vector<Source>              sources;
+    std::vector<Point<dim>>          probes;
+    std::vector<SampleLine>          sample_lines;
+  };
+
+  /// Parse 'x, y[, z]' into a point; @p entry names the .prm entry for the
+  /// error message.
+  template <int dim>
+  Point<dim>
+  parse_point(const std::string &text, const std::string &entry);
+} // namespace hfpd
+
+#endif

@@ -1,0 +1,114 @@
+#include <hfpd/coupling/damage_permeability_coupling.h>
+
+namespace hfpd
+{
+  template <int dim>
+  DamagePermeabilityCoupling<dim>::DamagePermeabilityCoupling(
+    const Parameters &prm)
+    : c1(prm.fracture.c1)
+    , c2(prm.fracture.c2)
+    , aperture(prm.fracture.aperture)
+    , law(PermeabilityLaw::create(prm.fracture.permeability_law))
+  {
+    const auto  &m     = prm.material;
+    const double alpha = m.biot_coefficient;
+    // Storage of the reservoir, Eq. 2.2.2 with erratum E8: the grain modulus
+    // is K_s = K/(1 - alpha), K the drained bulk modulus, so the first term
+    // is (alpha - n)(1 - alpha)/K; it vanishes for alpha = 1.
+    double storage = m.storage_coefficient;
+    if (m.storage_model == "biot")
+      {
+        const double K =
+          m.youngs_modulus / (3. * (1. - 2. * m.poissons_ratio));
+        storage = (alpha - m.porosity) * (1. - alpha) / K +
+                  m.porosity / m.fluid_bulk_modulus;
+      }
+    reservoir_properties = {m.permeability, storage, alpha, m.porosity};
+    // The fracture zone is filled with fluid: n_f = 1 and alpha_f = 1
+    // (paper Sect. 2.2), so Eq. 2.2.2 leaves s_f = 1/K_w.
+    fracture_properties_storage = 1. / m.fluid_bulk_modulus;
+  }
+
+  template <int dim>
+  double
+  DamagePermeabilityCoupling<dim>::fracture_indicator(const double phi,
+                                                      const double c1,
+                                                      const double c2)
+  {
+    if (phi <= c1)
+      return 0.;
+    if (phi >= c2)
+      return 1.;
+    return (phi - c1) / (c2 - c1);
+  }
+
+  template <int dim>
+  Zone
+  DamagePermeabilityCoupling<dim>::zone_of(const double phi,
+                                           const double c1,
+                                           const double c2)
+  {
+    if (phi <= c1)
+      return Zone::reservoir;
+    if (phi >= c2)
+      return Zone::fracture;
+    return Zone::transition;
+  }
+
+  template <int dim>
+  ElementProperties
+  DamagePermeabilityCoupling<dim>::properties(const double phi,
+                                              const double a,
+                                              const double h) const
+  {
+    ElementProperties p;
+    p.damage          = phi;
+    p.zone            = zone_of(phi, c1, c2);
+    p.chi_f           = fracture_indicator(phi, c1, c2);
+    const double chi_r = 1. - p.chi_f;
+    const auto  &r     = reservoir_properties;
+    p.permeability = chi_r * r.permeability + p.chi_f * law->permeability(a, h);
+    p.storage      = chi_r * r.storage + p.chi_f * fracture_properties_storage;
+    p.biot         = chi_r * r.biot + p.chi_f * 1.;
+    p.porosity     = chi_r * r.porosity + p.chi_f * 1.;
+    return p;
+  }
+
+  template <int dim>
+  bool
+  DamagePermeabilityCoupling<dim>::update(
+    const DoFHandler<dim>               &node_dofs,
+    const TrilinosWrappers::MPI::Vector *node_damage)
+  {
+    const auto &tria = node_dofs.get_triangulation();
+    // The first call, or a new mesh, always counts as a change.
+    bool changed = cells.size() != tria.n_active_cells();
+    if (changed)
+      cells.assign(tria.n_active_cells(), ElementProperties());
+    std::vector<types::global_dof_index> dofs(
+      node_dofs.get_fe().n_dofs_per_cell());
+    for (const auto &cell : node_dofs.active_cell_iterators())
+      if (cell->is_locally_owned())
+        {
+          double phi = 0;
+          if (node_damage)
+            {
+              cell->get_dof_indices(dofs);
+              for (const auto dof : dofs)
+                phi += (*node_damage)[dof];
+              phi /= dofs.size();
+            }
+          const ElementProperties p =
+            properties(phi, aperture, cell->minimum_vertex_distance());
+          ElementProperties &old = cells[cell->active_cell_index()];
+          changed = changed || old.permeability != p.permeability ||
+                    old.storage != p.storage;
+          old   = p;
+        }
+    // Every rank must take the same decision (rebuild the matrix or not).
+    return Utilities::MPI::max(changed ? 1 : 0, tria.get_communicator()) == 1;
+  }
+
+  template class DamagePermeabilityCoupling<2>;
+  template class DamagePermeabilityCoupling<3>;
+} // namespace hfpd

@@ -1,0 +1,414 @@
+#include <deal.II/base/quadrature_lib.h>
+#include <deal.II/dofs/dof_tools.h>
+#include <deal.II/fe/fe_values.h>
+#include <deal.II/fe/mapping_q.h>
+#include <deal.II/lac/solver_cg.h>
+#include <deal.II/lac/solver_control.h>
+#include <deal.II/lac/sparsity_tools.h>
+#include <deal.II/lac/trilinos_sparsity_pattern.h>
+#include <deal.II/numerics/vector_tools.h>
+
+#include <hfpd/flow/darcy_flow.h>
+#include <hfpd/flow/q1_element_matrices.h>
+#include <hfpd/point_locator.h>
+
+#include <cmath>
+#include <sstream>
+
+namespace hfpd
+{
+  template <int dim>
+  DarcyFlow<dim>::DarcyFlow(
+    const Scene<dim>                                &scene,
+    const Parameters                                &prm,
+    const parallel::distributed::Triangulation<dim> &tria)
+    : scene(scene)
+    , prm(prm)
+    , tria(tria)
+    , comm(tria.get_communicator())
+    , fe(1)
+    , dofs(tria)
+  {}
+
+  template <int dim>
+  void
+  DarcyFlow<dim>::setup()
+  {
+    dofs.distribute_dofs(fe);
+    owned = dofs.locally_owned_dofs();
+    DoFTools::extract_locally_relevant_dofs(dofs, relevant);
+
+    make_constraints(0.);
+    // The pattern must allow every constrained DoF's row: build it with
+    // keep_constrained_dofs = false and the current constraint set (the set
+    // of constrained DoFs never changes, only their values).
+    TrilinosWrappers::SparsityPattern pattern(owned, owned, relevant, comm);
+    DoFTools::make_sparsity_pattern(dofs, pattern, constraints, false);
+    pattern.compress();
+    system_matrix.reinit(pattern);
+    system_rhs.reinit(owned, comm);
+    solution.reinit(owned, relevant, comm);
+    old_solution.reinit(owned, relevant, comm);
+
+    for (const auto &cell : dofs.active_cell_iterators())
+      if (cell->is_locally_owned())
+        {
+          q1_element_matrices<dim>(cell, mass, stiffness);
+          break;
+        }
+
+    located_sources.clear();
+    for (unsigned int s = 0; s < scene.sources.size(); ++s)
+      if (const auto found =
+            locate_in_owned_cell(dofs, scene.sources[s].location))
+        {
+          LocatedSource source;
+          source.index = s;
+          source.dof_indices.resize(fe.n_dofs_per_cell());
+          found->first->get_dof_indices(source.dof_indices);
+          for (unsigned int i = 0; i < fe.n_dofs_per_cell(); ++i)
+            source.shape_values.push_back(fe.shape_value(i, found->second));
+          located_sources.push_back(source);
+        }
+    matrix_dt = -1;
+  }
+
+  template <int dim>
+  void
+  DarcyFlow<dim>::make_constraints(const double time)
+  {
+    constraints.clear();
+    constraints.reinit(relevant);
+    const MappingQ<dim> mapping(1);
+    for (unsigned int side = 0; side < 2 * dim; ++side)
+      if (scene.flow_sides[side].prescribed_pressure)
+        {
+          scene.flow_sides[side].value->set_time(time);
+          VectorTools::interpolate_boundary_values(
+            mapping, dofs, side, *scene.flow_sides[side].value, constraints);
+        }
+    constraints.close();
+  }
+
+  template <int dim>
+  void
+  DarcyFlow<dim>::add_boundary_inflow(
+    const typename DoFHandler<dim>::active_cell_iterator &cell,
+    const double                                          time,
+    const double                                          dt,
+    FEFaceValues<dim>                                    &face_values,
+    Vector<double>                                       &local) const
+  {
+    const double theta = prm.time.theta;
+    for (const auto &face : cell->face_iterators())
+      if (face->at_boundary() &&
+          !scene.flow_sides[face->boundary_id()].prescribed_pressure)
+        {
+          auto &g = *scene.flow_sides[face->boundary_id()].value;
+          face_values.reinit(cell, face);
+          for (const unsigned int q : face_values.quadrature_point_indices())
+            {
+              const Point<dim> &x = face_values.quadrature_point(q);
+              g.set_time(time + dt);
+              const double g_new = g.value(x);
+              g.set_time(time);
+              const double g_old  = g.value(x);
+              const double inflow = dt * (theta * g_new + (1 - theta) * g_old);
+              for (unsigned int i = 0; i < local.size(); ++i)
+                local(i) +=
+                  inflow * face_values.shape_value(i, q) * face_values.JxW(q);
+            }
+        }
+  }
+
+  template <int dim>
+  double
+  DarcyFlow<dim>::source_volume(const unsigned int source,
+                                const double       time,
+                                const double       dt) const
+  {
+    const double theta = prm.time.theta;
+    const auto  &rate  = *scene.sources[source].rate;
+    return dt * (theta * rate.value(Point<1>(time + dt)) +
+                 (1 - theta) * rate.value(Point<1>(time)));
+  }
+
+  template <int dim>
+  void
+  DarcyFlow<dim>::assemble(const double                           time,
+                           const double                           dt,
+                           const DamagePermeabilityCoupling<dim> &coupling,
+                           const bool                             with_matrix)
+  {
+    const double theta = prm.time.theta;
+    const double mu_w  = prm.material.fluid_viscosity;
+    const unsigned int n = fe.n_dofs_per_cell();
+
+    if (with_matrix)
+      system_matrix = 0;
+    system_rhs = 0;
+
+    const MappingQ<dim>   mapping(1);
+    const QGauss<dim - 1> face_quadrature(2);
+    FEFaceValues<dim>     face_values(mapping, fe, face_quadrature,
+                                  update_values | update_quadrature_points |
+                                    update_JxW_values);
+    FullMatrix<double>    A(n, n), B(n, n);
+    Vector<double>        local_rhs(n), local_old(n);
+    std::vector<types::global_dof_index> dof_indices(n);
+
+    for (const auto &cell : dofs.active_cell_iterators())
+      if (cell->is_locally_owned())
+        {
+          const auto  &p = coupling[cell->active_cell_index()];
+          const double s = p.storage, h = p.permeability / mu_w;
+          for (unsigned int i = 0; i < n; ++i)
+            for (unsigned int j = 0; j < n; ++j)
+              {
+                A(i, j) = s * mass(i, j) + theta * dt * h * stiffness(i, j);
+                B(i, j) =
+                  s * mass(i, j) - (1 - theta) * dt * h * stiffness(i, j);
+              }
+          cell->get_dof_indices(dof_indices);
+          for (unsigned int i = 0; i < n; ++i)
+            local_old(i) = old_solution[dof_indices[i]];
+          B.vmult(local_rhs, local_old);
+
+          // Inflow through flux sides, theta-weighted in time.
+          add_boundary_inflow(cell, time, dt, face_values, local_rhs);
+
+          if (with_matrix)
+            constraints.distribute_local_to_global(
+              A, local_rhs, dof_indices, system_matrix, system_rhs);
+          else
+            constraints.distribute_local_to_global(local_rhs,
+                                                   dof_indices,
+                                                   system_rhs,
+                                                   A);
+        }
+
+    for (const auto &source : located_sources)
+      {
+        const double q = source_volume(source.index, time, dt);
+        Vector<double> local(n);
+        for (unsigned int i = 0; i < n; ++i)
+          local(i) = q * source.shape_values[i];
+        constraints.distribute_local_to_global(local,
+                                               source.dof_indices,
+                                               system_rhs);
+      }
+
+    if (with_matrix)
+      system_matrix.compress(VectorOperation::add);
+    system_rhs.compress(VectorOperation::add);
+  }
+
+  template <int dim>
+  unsigned int
+  DarcyFlow<dim>::solve()
+  {
+    TrilinosWrappers::MPI::Vector x(owned, comm);
+    x = old_solution;
+    constraints.set_zero(x);
+    const double rhs_norm = system_rhs.l2_norm();
+    SolverControl control(prm.linear_solver.max_iterations,
+                          prm.linear_solver.relative_tolerance * rhs_norm,
+                          false,
+                          false);
+    unsigned int iterations = 0;
+    if (prm.linear_solver.type == "direct")
+      {
+        if (!direct)
+          {
+            direct = std::make_unique<TrilinosWrappers::SolverDirect>(
+              control,
+              TrilinosWrappers::SolverDirect::AdditionalData(false,
+                                                             "Amesos_Klu"));
+            direct->initialize(system_matrix);
+          }
+        direct->solve(x, system_rhs);
+      }
+    else
+      {
+        if (!amg)
+          {
+            amg = std::make_unique<TrilinosWrappers::PreconditionAMG>();
+            TrilinosWrappers::PreconditionAMG::AdditionalData data;
+            data.elliptic              = true;
+            data.higher_order_elements = false;
+            data.smoother_sweeps       = 2;
+            data.aggregation_threshold = 0.02;
+            amg->initialize(system_matrix, data);
+          }
+        SolverCG<TrilinosWrappers::MPI::Vector> cg(control);
+        cg.solve(system_matrix, x, system_rhs, *amg);
+        iterations = control.last_step();
+      }
+    constraints.distribute(x);
+    solution = x;
+    return iterations;
+  }
+
+  template <int dim>
+  void
+  DarcyFlow<dim>::check_finite(const double time) const
+  {
+    bool   bad = false;
+    Point<dim> where;
+    const MappingQ<dim> mapping(1);
+    for (const auto &cell : dofs.active_cell_iterators())
+      if (cell->is_locally_owned() && !bad)
+        for (const unsigned int v : cell->vertex_indices())
+          if (!std::isfinite(solution[cell->vertex_dof_index(v, 0)]))
+            {
+              bad   = true;
+              where = cell->vertex(v);
+              break;
+            }
+    if (Utilities::MPI::max(bad ? 1 : 0, comm) == 0)
+      return;
+    std::ostringstream message;
+    message << "the pressure is not finite at t = " << time << " s";
+    if (bad)
+      message << ", first at node (" << where << ")";
+    throw NumericalError(message.str());
+  }
+
+  template <int dim>
+  typename DarcyFlow<dim>::StepReport
+  DarcyFlow<dim>::advance(const double                           time,
+                          const double                           dt,
+                          const DamagePermeabilityCoupling<dim> &coupling,
+                          const bool properties_changed)
+  {
+    old_solution = solution;
+    make_constraints(time + dt);
+    const bool with_matrix = properties_changed || dt != matrix_dt;
+    assemble(time, dt, coupling, with_matrix);
+    if (with_matrix)
+      {
+        amg.reset();
+        direct.reset();
+        matrix_dt = dt;
+      }
+    StepReport report;
+    try
+      {
+        report.linear_iterations = solve();
+      }
+    catch (const SolverControl::NoConvergence &e)
+      {
+        std::ostringstream message;
+        message << "the pressure solver (" << prm.linear_solver.type
+                << ") did not converge at t = " << time + dt << " s: residual "
+                << e.last_residual << " after " << e.last_step
+                << " iterations (tolerance "
+                << prm.linear_solver.relative_tolerance
+                << " relative); raise 'Linear solver/Maximum iterations' or "
+                   "try 'Type = direct'";
+        throw NumericalError(message.str());
+      }
+    check_finite(time + dt);
+    const StepReport b = balance(time, dt, coupling);
+    report.injected         = b.injected;
+    report.boundary_inflow  = b.boundary_inflow;
+    report.stored_change    = b.stored_change;
+    report.balance_residual = b.balance_residual;
+    return report;
+  }
+
+  // The discrete fluid balance of the step. With r = (S + theta dt H) p^{n+1}
+  // - (S - (1 - theta) dt H) p^n - F (F the dt-weighted inflows) and the
+  // rows of H summing to zero, sum_i r_i = stored change - injected. The
+  // constrained rows' sum is the inflow through the pressure sides; the
+  // free rows' sum is what the linear solver left over (the balance error).
+  template <int dim>
+  typename DarcyFlow<dim>::StepReport
+  DarcyFlow<dim>::balance(const double                           time,
+                          const double                           dt,
+                          const DamagePermeabilityCoupling<dim> &coupling) const
+  {
+    const double theta = prm.time.theta;
+    const double mu_w  = prm.material.fluid_viscosity;
+    const unsigned int n = fe.n_dofs_per_cell();
+    const MappingQ<dim>   mapping(1);
+    FEFaceValues<dim>     face_values(mapping, fe, QGauss<dim - 1>(2),
+                                  update_values | update_quadrature_points |
+                                    update_JxW_values);
+    std::vector<types::global_dof_index> dof_indices(n);
+    double stored = 0, injected = 0, constrained_residual = 0,
+           free_residual = 0;
+    for (const auto &cell : dofs.active_cell_iterators())
+      if (cell->is_locally_owned())
+        {
+          const auto  &p = coupling[cell->active_cell_index()];
+          const double s = p.storage, h = p.permeability / mu_w;
+          cell->get_dof_indices(dof_indices);
+          std::vector<double> r(n, 0.);
+          Vector<double>      f(n);
+          add_boundary_inflow(cell, time, dt, face_values, f);
+          for (unsigned int i = 0; i < n; ++i)
+            {
+              for (unsigned int j = 0; j < n; ++j)
+                {
+                  const double p_new = solution[dof_indices[j]];
+                  const double p_old = old_solution[dof_indices[j]];
+                  const double storage_term =
+                    s * mass(i, j) * (p_new - p_old);
+                  stored += storage_term;
+                  r[i] += storage_term +
+                          dt * h * stiffness(i, j) *
+                            (theta * p_new + (1 - theta) * p_old);
+                }
+              r[i] -= f(i);
+              injected += f(i);
+              if (constraints.is_constrained(dof_indices[i]))
+                constrained_residual += r[i];
+              else
+                free_residual += r[i];
+            }
+        }
+    for (const auto &source : located_sources)
+      {
+        const double q = source_volume(source.index, time, dt);
+        for (unsigned int i = 0; i < n; ++i)
+          {
+            const double share = q * source.shape_values[i];
+            injected += share;
+            if (constraints.is_constrained(source.dof_indices[i]))
+              constrained_residual -= share;
+            else
+              free_residual -= share;
+          }
+      }
+    StepReport report;
+    report.stored_change    = Utilities::MPI::sum(stored, comm);
+    report.injected         = Utilities::MPI::sum(injected, comm);
+    report.boundary_inflow  = Utilities::MPI::sum(constrained_residual, comm);
+    report.balance_residual = Utilities::MPI::sum(free_residual, comm);
+    return report;
+  }
+
+  template <int dim>
+  double
+  DarcyFlow<dim>::stored_volume(
+    const DamagePermeabilityCoupling<dim> &coupling) const
+  {
+    const unsigned int n = fe.n_dofs_per_cell();
+    std::vector<types::global_dof_index> dof_indices(n);
+    double                               stored = 0;
+    for (const auto &cell : dofs.active_cell_iterators())
+      if (cell->is_locally_owned())
+        {
+          const double s = coupling[cell->active_cell_index()].storage;
+          cell->get_dof_indices(dof_indices);
+          for (unsigned int i = 0; i < n; ++i)
+            for (unsigned int j = 0; j < n; ++j)
+              stored += s * mass(i, j) * solution[dof_indices[j]];
+        }
+    return Utilities::MPI::sum(stored, comm);
+  }
+
+  template class DarcyFlow<2>;
+  template class DarcyFlow<3>;
+} // namespace hfpd

@@ -1,0 +1,43 @@
+#include <deal.II/base/quadrature_lib.h>
+#include <deal.II/fe/fe_values.h>
+#include <deal.II/fe/mapping_q.h>
+
+#include <hfpd/flow/q1_element_matrices.h>
+
+namespace hfpd
+{
+  template <int dim>
+  void
+  q1_element_matrices(const typename DoFHandler<dim>::active_cell_iterator &cell,
+                      FullMatrix<double> &mass,
+                      FullMatrix<double> &stiffness)
+  {
+    const auto        &fe = cell->get_fe();
+    const unsigned int n  = fe.n_dofs_per_cell();
+    MappingQ<dim>      mapping(1);
+    FEValues<dim>      fe_values(mapping, fe, QGauss<dim>(2),
+                            update_values | update_gradients |
+                              update_JxW_values);
+    fe_values.reinit(cell);
+    mass.reinit(n, n);
+    stiffness.reinit(n, n);
+    for (const unsigned int q : fe_values.quadrature_point_indices())
+      for (unsigned int i = 0; i < n; ++i)
+        for (unsigned int j = 0; j < n; ++j)
+          {
+            mass(i, j) += fe_values.shape_value(i, q) *
+                          fe_values.shape_value(j, q) * fe_values.JxW(q);
+            stiffness(i, j) += fe_values.shape_grad(i, q) *
+                               fe_values.shape_grad(j, q) * fe_values.JxW(q);
+          }
+  }
+
+  template void
+  q1_element_matrices<2>(const DoFHandler<2>::active_cell_iterator &,
+                         FullMatrix<double> &,
+                         FullMatrix<double> &);
+  template void
+  q1_element_matrices<3>(const DoFHandler<3>::active_cell_iterator &,
+                         FullMatrix<double> &,
+                         FullMatrix<double> &);
+} // namespace hfpd

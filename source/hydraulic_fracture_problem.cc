@@ -1,0 +1,482 @@
+// @sect3{The hfpd scene driver}
+//
+// This file is the "step program" of hfpd. A run goes through the same
+// stages as a deal.II tutorial: build the mesh from the scene, distribute
+// the Q1 degrees of freedom, create the PD nodes on the vertices, map their
+// damage to element properties, then march in time and write results.
+//
+// Everything that can be wrong with the input is checked in the constructor
+// and in setup(), before the output folder is created, so that a bad .prm
+// file leaves no half-written results behind.
+
+#include <deal.II/base/utilities.h>
+#include <deal.II/fe/mapping_q.h>
+#include <deal.II/numerics/data_out.h>
+#include <deal.II/particles/data_out.h>
+
+#include <hfpd/hydraulic_fracture_problem.h>
+#include <hfpd/verification/single_crack_diffusion.h>
+
+#include <sys/resource.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <sstream>
+
+namespace hfpd
+{
+  double
+  peak_memory_over_ranks(const MPI_Comm comm)
+  {
+    rusage usage;
+    getrusage(RUSAGE_SELF, &usage);
+    return Utilities::MPI::sum(usage.ru_maxrss * 1024., comm);
+  }
+
+  // @sect4{Construction: the scene is validated here}
+  template <int dim>
+  HydraulicFractureProblem<dim>::HydraulicFractureProblem(
+    const Parameters       &prm,
+    const ParameterHandler &prm_handler,
+    const MPI_Comm          comm)
+    : prm(prm)
+    , prm_handler(prm_handler)
+    , comm(comm)
+    , pcout(std::cout, Utilities::MPI::this_mpi_process(comm) == 0)
+    , timer(comm, pcout, TimerOutput::never, TimerOutput::wall_times)
+    , scene(prm)
+    , tria(comm)
+    , flow(scene, prm, tria)
+    , coupling(prm)
+    , output_dir(prm.scene.output_directory)
+  {}
+
+  // @sect4{Set-up: mesh, DoFs, PD nodes and families, element properties}
+  //
+  // A scene builds only what it needs: without cracks there is no damage,
+  // so no PD nodes are created at all ("model only what a scene requires").
+  template <int dim>
+  void
+  HydraulicFractureProblem<dim>::setup()
+  {
+    TimerOutput::Scope t(timer, "setup");
+    scene.create_mesh(tria);
+    flow.setup();
+    if (scene.has_cracks())
+      {
+        solid = std::make_unique<PeridynamicSolid<dim>>(scene,
+                                                        flow.dof_handler(),
+                                                        comm);
+        solid->setup();
+        node_damage.reinit(flow.dof_handler().locally_owned_dofs(),
+                           flow.locally_relevant_dofs(),
+                           comm);
+        update_damage_field();
+      }
+    properties_changed =
+      coupling.update(flow.dof_handler(), solid ? &node_damage : nullptr);
+
+    probe_evaluator =
+      std::make_unique<PointEvaluator<dim>>(flow.dof_handler(), scene.probes);
+    for (const auto &line : scene.sample_lines)
+      {
+        std::vector<Point<dim>> points;
+        for (unsigned int k = 0; k < line.n_points; ++k)
+          points.push_back(line.start + (line.end - line.start) *
+                                          (double(k) / (line.n_points - 1)));
+        line_evaluators.push_back(
+          std::make_unique<PointEvaluator<dim>>(flow.dof_handler(), points));
+      }
+    prepare_verification();
+  }
+
+  template <int dim>
+  void
+  HydraulicFractureProblem<dim>::update_damage_field()
+  {
+    TrilinosWrappers::MPI::Vector owned(flow.dof_handler().locally_owned_dofs(),
+                                        comm);
+    solid->copy_damage_to(owned);
+    owned.compress(VectorOperation::insert);
+    node_damage = owned;
+  }
+
+  // @sect4{Verification set-up (paper Ex. 2)}
+  //
+  // The pressure diffuses along the first initial crack with
+  // D = k_f/(mu_w s_f) = K_w k_f/mu_w; T_d = D t/L^2 fixes the times at
+  // which the profile is compared with Eq. 4.3. The time loop lands on
+  // these times exactly.
+  template <int dim>
+  void
+  HydraulicFractureProblem<dim>::prepare_verification()
+  {
+    if (prm.verification.exact_solution == "none")
+      return;
+    if (scene.initial_cracks.empty())
+      throw InputError("entry 'Verification/Exact solution' = 'single crack "
+                       "diffusion' needs an initial crack ('Cracks/Initial "
+                       "cracks' is empty).");
+    const LineSegment &crack = scene.initial_cracks.front();
+    crack_length             = crack.length();
+    const double D = coupling.fracture_permeability(scene.dx) /
+                     (prm.material.fluid_viscosity * coupling.fracture_storage());
+    for (const double T_d : prm.verification.dimensionless_times)
+      {
+        const double t = T_d * crack_length * crack_length / D;
+        if (t > prm.time.end_time * (1 + 1e-12))
+          {
+            std::ostringstream s;
+            s << "entry 'Verification/Dimensionless times T_d': T_d = " << T_d
+              << " is t = " << t << " s (D = " << D << " m^2/s, L = "
+              << crack_length << " m), after 'Time/End time' = "
+              << prm.time.end_time << " s.";
+            throw InputError(s.str());
+          }
+        verification_times.push_back({T_d, t});
+      }
+    std::vector<Point<dim>> points;
+    for (unsigned int k = 1; k <= prm.verification.n_points; ++k)
+      {
+        const double s = double(k) / prm.verification.n_points;
+        Point<dim>   p;
+        p[0] = crack.a[0] + s * (crack.b[0] - crack.a[0]);
+        p[1] = crack.a[1] + s * (crack.b[1] - crack.a[1]);
+        if (dim == 3)
+          p[2] = 0.5 * (scene.lower_left[2] + scene.upper_right[2]);
+        points.push_back(p);
+      }
+    verification_evaluator =
+      std::make_unique<PointEvaluator<dim>>(flow.dof_handler(), points);
+  }
+
+  // @sect4{The output folder}
+  //
+  // Created only once the input has passed every check; it receives the
+  // parameters actually used, so that a run can always be repeated.
+  template <int dim>
+  void
+  HydraulicFractureProblem<dim>::open_output()
+  {
+    const bool root = Utilities::MPI::this_mpi_process(comm) == 0;
+    if (root)
+      {
+        std::filesystem::create_directories(output_dir);
+        std::ofstream used(output_dir + "/used_parameters.prm");
+        prm_handler.print_parameters(used, ParameterHandler::PRM);
+      }
+    MPI_Barrier(comm);
+
+    statistics.open(output_dir + "/statistics.csv",
+                    "step,time,dt,linear_iterations,p_min,p_max,"
+                    "injected_volume,boundary_inflow_volume,stored_volume,"
+                    "mass_balance_error",
+                    root);
+    std::string header = "time";
+    for (const auto &p : scene.probes)
+      {
+        std::ostringstream s;
+        s << ",p(";
+        for (unsigned int d = 0; d < dim; ++d)
+          s << (d ? ";" : "") << p[d];
+        s << ")";
+        header += s.str();
+      }
+    probes.open(output_dir + "/probes.csv", header, root);
+    if (verification_evaluator)
+      verification.open(output_dir + "/verification.csv",
+                        dim == 2 ?
+                          "quantity,x,y,t,computed,reference,abs_error" :
+                          "quantity,x,y,z,t,computed,reference,abs_error",
+                        root);
+  }
+
+  // @sect4{Mesh and node fields for ParaView}
+  template <int dim>
+  void
+  HydraulicFractureProblem<dim>::write_vtu(const double time)
+  {
+    if (!prm.output.write_vtu)
+      return;
+    TimerOutput::Scope t(timer, "output");
+    DataOut<dim>       data_out;
+    data_out.attach_dof_handler(flow.dof_handler());
+    data_out.add_data_vector(flow.pressure(), "pressure");
+    if (solid)
+      data_out.add_data_vector(node_damage, "node_damage");
+    Vector<float> zone(tria.n_active_cells()), permeability(zone.size()),
+      damage(zone.size()), rank(zone.size());
+    for (const auto &cell : tria.active_cell_iterators())
+      if (cell->is_locally_owned())
+        {
+          const auto &p = coupling[cell->active_cell_index()];
+          const auto  i = cell->active_cell_index();
+          zone[i]         = static_cast<float>(p.zone);
+          permeability[i] = p.permeability;
+          damage[i]       = p.damage;
+          rank[i]         = tria.locally_owned_subdomain();
+        }
+    data_out.add_data_vector(zone, "zone");
+    data_out.add_data_vector(permeability, "permeability");
+    data_out.add_data_vector(damage, "element_damage");
+    data_out.add_data_vector(rank, "mpi_rank");
+    data_out.build_patches();
+    const std::string name = data_out.write_vtu_with_pvtu_record(
+      output_dir + "/", "solution", vtu_counter, comm, 4);
+    solution_records.emplace_back(time, name);
+    if (Utilities::MPI::this_mpi_process(comm) == 0)
+      {
+        std::ofstream pvd(output_dir + "/solution.pvd");
+        DataOutBase::write_pvd_record(pvd, solution_records);
+      }
+
+    if (solid)
+      {
+        Particles::DataOut<dim> particles_out;
+        particles_out.build_patches(solid->particles(), {"damage"});
+        const std::string node_name =
+          particles_out.write_vtu_with_pvtu_record(
+            output_dir + "/", "pd_nodes", vtu_counter, comm, 4);
+        node_records.emplace_back(time, node_name);
+        if (Utilities::MPI::this_mpi_process(comm) == 0)
+          {
+            std::ofstream pvd(output_dir + "/pd_nodes.pvd");
+            DataOutBase::write_pvd_record(pvd, node_records);
+          }
+      }
+    ++vtu_counter;
+  }
+
+  // @sect4{A row of statistics.csv and probes.csv per step}
+  //
+  // The fluid balance is cumulative: stored = int s (p - p_0) must equal
+  // the volume injected (sources and flux sides) plus the inflow through
+  // pressure sides. Its relative error is what the linear solver left.
+  template <int dim>
+  void
+  HydraulicFractureProblem<dim>::record_step(
+    const unsigned int                         step,
+    const double                               time,
+    const double                               dt,
+    const typename DarcyFlow<dim>::StepReport &report)
+  {
+    injected += report.injected;
+    boundary_inflow += report.boundary_inflow;
+    const double stored = flow.stored_volume(coupling) - initial_storage;
+    const double scale =
+      std::max({std::abs(stored), std::abs(injected) + std::abs(boundary_inflow),
+                1e-300});
+    const double error = (stored - injected - boundary_inflow) / scale;
+    const auto  &p     = flow.pressure();
+    double local_min = 1e300, local_max = -1e300;
+    for (const auto i : flow.dof_handler().locally_owned_dofs())
+      {
+        local_min = std::min(local_min, p[i]);
+        local_max = std::max(local_max, p[i]);
+      }
+    statistics.row({double(step),
+                    time,
+                    dt,
+                    double(report.linear_iterations),
+                    Utilities::MPI::min(local_min, comm),
+                    Utilities::MPI::max(local_max, comm),
+                    injected,
+                    boundary_inflow,
+                    stored,
+                    error});
+    std::vector<double> row = {time};
+    for (const double v : probe_evaluator->evaluate(flow.pressure()))
+      row.push_back(v);
+    probes.row(row);
+  }
+
+  // @sect4{Sample lines and the exact-solution comparison}
+  template <int dim>
+  void
+  HydraulicFractureProblem<dim>::record_samples(const double time)
+  {
+    const auto is_now = [&](const double t) {
+      return std::abs(t - time) <= 1e-9 * std::max(prm.time.time_step, time);
+    };
+    const bool root = Utilities::MPI::this_mpi_process(comm) == 0;
+    for (unsigned int k = 0; k < prm.output.sample_times.size(); ++k)
+      if (is_now(prm.output.sample_times[k]))
+        for (unsigned int l = 0; l < line_evaluators.size(); ++l)
+          {
+            CsvFile file;
+            std::string header;
+            for (unsigned int d = 0; d < dim; ++d)
+              header += std::string(1, "xyz"[d]) + ",";
+            file.open(output_dir + "/sample_line_" + std::to_string(l) +
+                        "_time_" + std::to_string(k) + ".csv",
+                      header + "arc_length,pressure",
+                      root);
+            const auto &points = line_evaluators[l]->points();
+            const auto  values = line_evaluators[l]->evaluate(flow.pressure());
+            for (unsigned int i = 0; i < points.size(); ++i)
+              {
+                std::vector<double> row;
+                for (unsigned int d = 0; d < dim; ++d)
+                  row.push_back(points[i][d]);
+                row.push_back(points[i].distance(points[0]));
+                row.push_back(values[i]);
+                file.row(row);
+              }
+          }
+
+    for (auto &v : verification_times)
+      if (is_now(v.time))
+        {
+          const auto  &points = verification_evaluator->points();
+          const auto   values = verification_evaluator->evaluate(flow.pressure());
+          const auto  &crack  = scene.initial_cracks.front();
+          const double P0     = prm.verification.reference_pressure;
+          v.max_error         = 0;
+          for (unsigned int i = 0; i < points.size(); ++i)
+            {
+              const Point<2> p2(points[i][0], points[i][1]);
+              const double   x_over_L = crack.a.distance(p2) / crack_length;
+              const double   computed = values[i] / P0;
+              const double   reference =
+                SingleCrackDiffusion::pressure_ratio(x_over_L, v.T_d);
+              const double error = std::abs(computed - reference);
+              v.max_error        = std::max(v.max_error, error);
+              std::vector<double> row;
+              for (unsigned int d = 0; d < dim; ++d)
+                row.push_back(points[i][d]);
+              row.insert(row.end(), {time, computed, reference, error});
+              verification.row("P/P0", row);
+            }
+        }
+  }
+
+  template <int dim>
+  void
+  HydraulicFractureProblem<dim>::print_verification_summary() const
+  {
+    if (verification_times.empty())
+      return;
+    pcout << "Verification: single crack diffusion (paper Ex. 2), P/P0 at "
+          << prm.verification.n_points << " points along the crack, dx = "
+          << scene.dx << " m, theta = " << prm.time.theta << std::endl;
+    double worst = 0;
+    for (const auto &v : verification_times)
+      {
+        pcout << "  T_d = " << std::fixed << std::setprecision(3) << v.T_d
+              << ": max |P - P_exact|/P0 = " << std::setprecision(4)
+              << v.max_error << std::endl;
+        worst = std::max(worst, v.max_error);
+      }
+    pcout << "  worst = " << std::fixed << std::setprecision(4) << worst
+          << " (target <= " << prm.verification.tolerance << "): "
+          << (worst <= prm.verification.tolerance ? "met" : "NOT met")
+          << std::endl;
+    pcout.get_stream().unsetf(std::ios_base::floatfield);
+  }
+
+  // @sect4{The flow-only scene}
+  //
+  // Darcy flow in a skeleton that does not move: the theta scheme of
+  // Eq. 3.3.2 each step. Steps are shortened to land exactly on sample and
+  // verification times.
+  template <int dim>
+  void
+  HydraulicFractureProblem<dim>::run_flow_only()
+  {
+    std::vector<double> stops = {prm.time.end_time};
+    for (const double t : prm.output.sample_times)
+      stops.push_back(t);
+    for (const auto &v : verification_times)
+      stops.push_back(v.time);
+    std::sort(stops.begin(), stops.end());
+
+    const double end = prm.time.end_time;
+    double       time = 0;
+    unsigned int step = 0;
+    initial_storage   = flow.stored_volume(coupling);
+    write_vtu(0.);
+    record_samples(0.);
+    const double tiny = 1e-9 * prm.time.time_step;
+    while (time < end - tiny)
+      {
+        const double next_stop =
+          *std::find_if(stops.begin(), stops.end(),
+                        [&](const double s) { return s > time + tiny; });
+        double dt = std::min(prm.time.time_step, next_stop - time);
+        // Avoid a sliver of a step just before a stop.
+        if (next_stop - (time + dt) < 1e-3 * prm.time.time_step)
+          dt = next_stop - time;
+        typename DarcyFlow<dim>::StepReport report;
+        {
+          TimerOutput::Scope t(timer, "flow step (assembly and solve)");
+          try
+            {
+              report = flow.advance(time, dt, coupling, properties_changed);
+            }
+          catch (const NumericalError &e)
+            {
+              std::ostringstream s;
+              s << "step " << step + 1 << ": " << e.what();
+              throw NumericalError(s.str());
+            }
+        }
+        properties_changed = false;
+        time = (std::abs(time + dt - next_stop) <= tiny) ? next_stop : time + dt;
+        ++step;
+        record_step(step, time, dt, report);
+        record_samples(time);
+        const bool last = time >= end - tiny;
+        if (step % prm.output.interval == 0 || last)
+          {
+            write_vtu(time);
+            if (!is_quiet())
+              pcout << "step " << std::setw(6) << step << "  t = "
+                    << std::scientific << std::setprecision(4) << time
+                    << " s  " << std::fixed << std::setprecision(1)
+                    << std::setw(5) << (end > 0 ? 100. * time / end : 100.)
+                    << " %  CG " << report.linear_iterations << std::endl;
+            pcout.get_stream().unsetf(std::ios_base::floatfield);
+          }
+      }
+  }
+
+  // @sect4{run()}
+  template <int dim>
+  void
+  HydraulicFractureProblem<dim>::run()
+  {
+    Timer wall;
+    setup();
+    open_output();
+    if (!is_quiet())
+      {
+        pcout << "hfpd: " << dim << "D '" << prm.scene.kind << "' scene, "
+              << flow.dof_handler().n_dofs() << " pressure DoFs on "
+              << Utilities::MPI::n_mpi_processes(comm) << " rank(s)";
+        if (solid)
+          pcout << ", " << flow.dof_handler().n_dofs() << " PD nodes with "
+                << solid->n_global_bonds() << " bonds";
+        pcout << "; output in " << output_dir << "/" << std::endl;
+      }
+    if (prm.scene.kind == "flow only")
+      run_flow_only();
+    print_verification_summary();
+    if (prm.output.timing)
+      {
+        timer.print_wall_time_statistics(comm);
+        pcout << "Peak memory (sum over ranks): " << std::fixed
+              << std::setprecision(1) << peak_memory_over_ranks(comm) / 1048576.
+              << " MiB" << std::endl;
+        pcout.get_stream().unsetf(std::ios_base::floatfield);
+      }
+    if (!is_quiet())
+      pcout << "Wall time: " << std::setprecision(3) << wall.wall_time()
+            << " s" << std::endl;
+  }
+
+  template class HydraulicFractureProblem<2>;
+  template class HydraulicFractureProblem<3>;
+} // namespace hfpd

@@ -1,0 +1,84 @@
+// hfpd: the command-line driver.
+//
+//   hfpd scene.prm                 run a scene (mpirun -np N hfpd scene.prm)
+//   hfpd --print-parameters        every entry with documentation, default
+//                                  and allowed values
+#include <deal.II/base/mpi.h>
+#include <deal.II/base/parameter_handler.h>
+
+#include <hfpd/errors.h>
+#include <hfpd/hydraulic_fracture_problem.h>
+#include <hfpd/parameters.h>
+
+#include <iostream>
+#include <string>
+
+namespace
+{
+  void
+  print_usage()
+  {
+    std::cout << "Usage: hfpd SCENE.prm          run a scene\n"
+                 "       hfpd --print-parameters print every entry with its "
+                 "documentation, default and allowed values\n";
+  }
+} // namespace
+
+int
+main(int argc, char **argv)
+{
+  using namespace dealii;
+  Utilities::MPI::MPI_InitFinalize mpi(argc, argv);
+  const MPI_Comm comm = MPI_COMM_WORLD;
+  const bool     root = Utilities::MPI::this_mpi_process(comm) == 0;
+
+  if (argc != 2)
+    {
+      if (root)
+        print_usage();
+      return 1;
+    }
+  const std::string argument = argv[1];
+  if (argument == "--help" || argument == "-h")
+    {
+      if (root)
+        print_usage();
+      return 0;
+    }
+
+  ParameterHandler prm_handler;
+  try
+    {
+      if (argument == "--print-parameters")
+        {
+          hfpd::Parameters::declare(prm_handler);
+          if (root)
+            hfpd::Parameters::print_documented(prm_handler, std::cout);
+          return 0;
+        }
+      hfpd::Parameters prm;
+      prm.read(prm_handler, argument);
+      if (prm.dimension == 2)
+        hfpd::HydraulicFractureProblem<2>(prm, prm_handler, comm).run();
+      else
+        hfpd::HydraulicFractureProblem<3>(prm, prm_handler, comm).run();
+    }
+  catch (const hfpd::InputError &e)
+    {
+      if (root)
+        std::cerr << "hfpd: input error " << e.what() << std::endl;
+      return 2;
+    }
+  catch (const hfpd::NumericalError &e)
+    {
+      if (root)
+        std::cerr << "hfpd: numerical error at " << e.what() << std::endl;
+      return 3;
+    }
+  catch (const std::exception &e)
+    {
+      std::cerr << "hfpd: unexpected error: " << e.what() << std::endl;
+      return 4;
+    }
+  return 0;
+}

@@ -1,0 +1,644 @@
+#include <hfpd/parameters.h>
+
+#include <deal.II/base/exceptions.h>
+#include <deal.II/base/utilities.h>
+
+#include <boost/property_tree/json_parser.hpp>
+#include <boost/property_tree/ptree.hpp>
+
+#include <sstream>
+
+namespace hfpd
+{
+  using dealii::Patterns::Anything;
+  using dealii::Patterns::Bool;
+  using dealii::Patterns::Double;
+  using dealii::Patterns::Integer;
+  using dealii::Patterns::List;
+  using dealii::Patterns::Selection;
+
+  const std::vector<std::string> &
+  scene_kinds()
+  {
+    // The selection is by name so that later scene kinds (consolidation,
+    // pressure driven, fluid driven) are added here and in
+    // HydraulicFractureProblem::run() without renumbering anything.
+    static const std::vector<std::string> kinds = {"flow only"};
+    return kinds;
+  }
+
+  namespace
+  {
+    std::string
+    selection_of(const std::vector<std::string> &names)
+    {
+      std::string s;
+      for (const auto &n : names)
+        s += (s.empty() ? "" : "|") + n;
+      return s;
+    }
+
+    std::vector<double>
+    parse_doubles(const std::string &text)
+    {
+      std::vector<double> values;
+      for (const auto &item : dealii::Utilities::split_string_list(text, ','))
+        if (!item.empty())
+          values.push_back(dealii::Utilities::string_to_double(item));
+      return values;
+    }
+  } // namespace
+
+  void
+  SceneParameters::declare(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Scene");
+    prm.declare_entry("Kind",
+                      "flow only",
+                      Selection(selection_of(scene_kinds())),
+                      "Which physics the scene solves. 'flow only': Darcy "
+                      "flow of the pore fluid in a fixed (possibly cracked) "
+                      "skeleton; cracks enter through PD damage.");
+    prm.declare_entry("Output directory",
+                      "hfpd-results",
+                      Anything(),
+                      "Folder for VTU/PVD files, CSV files and "
+                      "used_parameters.prm (created if missing).");
+    prm.leave_subsection();
+  }
+
+  void
+  SceneParameters::parse(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Scene");
+    kind             = prm.get("Kind");
+    output_directory = prm.get("Output directory");
+    prm.leave_subsection();
+  }
+
+  void
+  GeometryParameters::declare(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Geometry");
+    prm.declare_entry("Lower left corner",
+                      "0, 0",
+                      Anything(),
+                      "Corner of the box with the smallest coordinates, "
+                      "'x, y' in 2D or 'x, y, z' in 3D [m].");
+    prm.declare_entry("Upper right corner",
+                      "1, 1",
+                      Anything(),
+                      "Corner of the box with the largest coordinates [m].");
+    prm.declare_entry("Grid spacing dx",
+                      "0.01",
+                      Double(1e-12),
+                      "Uniform spacing of the Q1 mesh and of the PD nodes "
+                      "[m]; must divide every side of the box.");
+    prm.leave_subsection();
+  }
+
+  void
+  GeometryParameters::parse(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Geometry");
+    lower_left   = prm.get("Lower left corner");
+    upper_right  = prm.get("Upper right corner");
+    grid_spacing = prm.get_double("Grid spacing dx");
+    prm.leave_subsection();
+  }
+
+  void
+  CrackParameters::declare(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Cracks");
+    const std::string format =
+      " Segments are separated by ';', a segment is 'x1, y1 : x2, y2' [m]. "
+      "Bonds crossing a segment start broken. In 3D a segment is extruded "
+      "through the whole z range. A node exactly on a segment counts as "
+      "lying on its left (counter-clockwise) side; scenes usually place "
+      "cracks half a cell off the grid lines for symmetry.";
+    prm.declare_entry("Initial cracks",
+                      "",
+                      Anything(),
+                      "Initial (pre-existing) cracks." + format);
+    prm.declare_entry("Natural cracks",
+                      "",
+                      Anything(),
+                      "Natural cracks (pre-broken like initial cracks; kept "
+                      "apart for output and later fluid-driven scenes)." +
+                        format);
+    prm.leave_subsection();
+  }
+
+  void
+  CrackParameters::parse(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Cracks");
+    initial_cracks = prm.get("Initial cracks");
+    natural_cracks = prm.get("Natural cracks");
+    prm.leave_subsection();
+  }
+
+  void
+  PeridynamicParameters::declare(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Peridynamics");
+    prm.declare_entry("Horizon ratio m",
+                      "3",
+                      Double(1.0, 10.0),
+                      "m-ratio delta/dx: the horizon delta = m dx. Families "
+                      "hold every node within delta (28 neighbours at m = 3 "
+                      "in 2D).");
+    prm.leave_subsection();
+  }
+
+  void
+  PeridynamicParameters::parse(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Peridynamics");
+    horizon_ratio = prm.get_double("Horizon ratio m");
+    prm.leave_subsection();
+  }
+
+  void
+  MaterialParameters::declare(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Material");
+    prm.declare_entry("Young's modulus E",
+                      "1e8",
+                      Double(1e-12),
+                      "Drained Young's modulus of the skeleton [Pa].");
+    prm.declare_entry("Poisson's ratio nu",
+                      "0.2",
+                      Double(-0.999, 0.4999),
+                      "Drained Poisson's ratio of the skeleton [-].");
+    prm.declare_entry("Biot coefficient alpha",
+                      "1",
+                      Double(0, 1),
+                      "Biot coefficient of the reservoir alpha_r [-].");
+    prm.declare_entry("Porosity n_r",
+                      "0.2",
+                      Double(0, 1),
+                      "Porosity of the reservoir [-].");
+    prm.declare_entry("Permeability k_r",
+                      "1e-12",
+                      Double(0),
+                      "Intrinsic permeability of the reservoir [m^2].");
+    prm.declare_entry("Fluid bulk modulus K_w",
+                      "2.2e9",
+                      Double(1e-12),
+                      "Bulk modulus of the pore fluid [Pa].");
+    prm.declare_entry("Fluid viscosity mu_w",
+                      "1e-3",
+                      Double(1e-15),
+                      "Dynamic viscosity of the pore fluid [Pa s].");
+    prm.declare_entry(
+      "Storage model",
+      "biot",
+      Selection("biot|given"),
+      "'biot': s_r = (alpha - n_r)/K_s + n_r/K_w with the grain modulus "
+      "K_s = K/(1 - alpha), K = E/(3(1 - 2 nu)) the drained bulk modulus "
+      "(paper Eq. 2.2.2 with erratum E8); 'given': s_r is the entry "
+      "'Storage coefficient s_r'.");
+    prm.declare_entry("Storage coefficient s_r",
+                      "0",
+                      Double(0),
+                      "Storage coefficient of the reservoir [1/Pa], used "
+                      "when 'Storage model = given'.");
+    prm.leave_subsection();
+  }
+
+  void
+  MaterialParameters::parse(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Material");
+    youngs_modulus      = prm.get_double("Young's modulus E");
+    poissons_ratio      = prm.get_double("Poisson's ratio nu");
+    biot_coefficient    = prm.get_double("Biot coefficient alpha");
+    porosity            = prm.get_double("Porosity n_r");
+    permeability        = prm.get_double("Permeability k_r");
+    fluid_bulk_modulus  = prm.get_double("Fluid bulk modulus K_w");
+    fluid_viscosity     = prm.get_double("Fluid viscosity mu_w");
+    storage_model       = prm.get("Storage model");
+    storage_coefficient = prm.get_double("Storage coefficient s_r");
+    prm.leave_subsection();
+  }
+
+  void
+  FractureFlowParameters::declare(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Fracture flow");
+    prm.declare_entry(
+      "Permeability law",
+      "cubic law",
+      Selection("cubic law|cubic law per element width"),
+      "Fracture permeability from the aperture a. 'cubic law': k_f = a^2/12 "
+      "(paper Eq. 2.2.8); 'cubic law per element width': k_f = a^3/(12 h), "
+      "which keeps the transmissivity of a crack smeared over an element of "
+      "width h at a^3/12.");
+    prm.declare_entry("Aperture a",
+                      "3e-5",
+                      Double(0),
+                      "Crack aperture used by the permeability law [m].");
+    prm.declare_entry("Damage threshold c1",
+                      "0.2",
+                      Double(0, 1),
+                      "Elements with damage <= c1 are reservoir (paper "
+                      "Sect. 2.2).");
+    prm.declare_entry("Damage threshold c2",
+                      "0.35",
+                      Double(0, 1),
+                      "Elements with damage >= c2 are fracture; in between "
+                      "they are transition (properties interpolated linearly, "
+                      "Eq. 2.2.6). Must exceed c1.");
+    prm.leave_subsection();
+  }
+
+  void
+  FractureFlowParameters::parse(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Fracture flow");
+    permeability_law = prm.get("Permeability law");
+    aperture         = prm.get_double("Aperture a");
+    c1               = prm.get_double("Damage threshold c1");
+    c2               = prm.get_double("Damage threshold c2");
+    prm.leave_subsection();
+  }
+
+  constexpr std::array<const char *, 6> FlowBoundaryParameters::side_names;
+
+  void
+  FlowBoundaryParameters::declare(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Flow boundary conditions");
+    for (const char *side : side_names)
+      {
+        prm.enter_subsection(side);
+        prm.declare_entry("Type",
+                          "flux",
+                          Selection("flux|pressure"),
+                          "'pressure': prescribed pore pressure; 'flux': "
+                          "prescribed inflow per unit area (0 = impermeable).");
+        prm.declare_entry("Value",
+                          "0",
+                          Anything(),
+                          "Pressure [Pa] or inflow [m/s] as a function of "
+                          "x, y (z in 3D) and t, in muparser syntax.");
+        prm.leave_subsection();
+      }
+    prm.leave_subsection();
+  }
+
+  void
+  FlowBoundaryParameters::parse(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Flow boundary conditions");
+    for (unsigned int s = 0; s < side_names.size(); ++s)
+      {
+        prm.enter_subsection(side_names[s]);
+        sides[s].type       = prm.get("Type");
+        sides[s].expression = prm.get("Value");
+        prm.leave_subsection();
+      }
+    prm.leave_subsection();
+  }
+
+  void
+  InjectionParameters::declare(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Injection");
+    prm.declare_entry("Points",
+                      "",
+                      Anything(),
+                      "Injection points separated by ';', each 'x, y' (or "
+                      "'x, y, z') [m].");
+    prm.declare_entry("Rates",
+                      "",
+                      Anything(),
+                      "One rate per point separated by ';', each a function "
+                      "of t [m^3/s; m^2/s per unit thickness in 2D]. "
+                      "Positive rates inject fluid.");
+    prm.leave_subsection();
+  }
+
+  void
+  InjectionParameters::parse(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Injection");
+    points = prm.get("Points");
+    rates  = prm.get("Rates");
+    prm.leave_subsection();
+  }
+
+  void
+  TimeParameters::declare(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Time");
+    prm.declare_entry("End time", "1", Double(0), "End of the run [s].");
+    prm.declare_entry("Time step",
+                      "0.01",
+                      Double(1e-300),
+                      "Time step dt [s]; steps are shortened to land "
+                      "exactly on sample and verification times.");
+    prm.declare_entry("Theta",
+                      "1",
+                      Double(0.5, 1),
+                      "Theta of the time scheme (Eq. 3.3.2): 1 implicit "
+                      "Euler (safe), 0.5 Crank-Nicolson (oscillates after "
+                      "sudden loads).");
+    prm.leave_subsection();
+  }
+
+  void
+  TimeParameters::parse(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Time");
+    end_time  = prm.get_double("End time");
+    time_step = prm.get_double("Time step");
+    theta     = prm.get_double("Theta");
+    prm.leave_subsection();
+  }
+
+  void
+  LinearSolverParameters::declare(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Linear solver");
+    prm.declare_entry("Type",
+                      "cg amg",
+                      Selection("cg amg|direct"),
+                      "'cg amg': Trilinos CG preconditioned by ML algebraic "
+                      "multigrid; 'direct': Trilinos Amesos (KLU) sparse "
+                      "direct solver, for small problems.");
+    prm.declare_entry("Relative tolerance",
+                      "1e-10",
+                      Double(1e-16, 1),
+                      "CG stops when |r| <= tolerance |b|.");
+    prm.declare_entry("Maximum iterations",
+                      "1000",
+                      Integer(1),
+                      "CG iterations before the run stops with an error.");
+    prm.leave_subsection();
+  }
+
+  void
+  LinearSolverParameters::parse(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Linear solver");
+    type               = prm.get("Type");
+    relative_tolerance = prm.get_double("Relative tolerance");
+    max_iterations     = prm.get_integer("Maximum iterations");
+    prm.leave_subsection();
+  }
+
+  void
+  OutputParameters::declare(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Output");
+    prm.declare_entry("Screen",
+                      "progress",
+                      Selection("progress|quiet"),
+                      "'progress': one line per output step; 'quiet': only "
+                      "the verification summary (for tests).");
+    prm.declare_entry("Write VTU",
+                      "true",
+                      Bool(),
+                      "Write VTU/PVTU/PVD files of the mesh fields and the "
+                      "PD nodes.");
+    prm.declare_entry("Output interval",
+                      "10",
+                      Integer(1),
+                      "Write VTU files and a progress line every this many "
+                      "steps (and at the last step).");
+    prm.declare_entry("Timing",
+                      "false",
+                      Bool(),
+                      "Print a TimerOutput table (setup, assembly, solve, "
+                      "output) at the end.");
+    prm.declare_entry("Probe points",
+                      "",
+                      Anything(),
+                      "Points separated by ';' where the pressure is written "
+                      "to probes.csv every step.");
+    prm.declare_entry("Sample lines",
+                      "",
+                      Anything(),
+                      "Lines separated by ';', each 'x1, y1 : x2, y2 : n' "
+                      "with n sample points; one CSV per line and sample "
+                      "time.");
+    prm.declare_entry("Sample times",
+                      "",
+                      List(Double(0)),
+                      "Times at which the sample lines are written [s].");
+    prm.leave_subsection();
+  }
+
+  void
+  OutputParameters::parse(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Output");
+    screen       = prm.get("Screen");
+    write_vtu    = prm.get_bool("Write VTU");
+    interval     = prm.get_integer("Output interval");
+    timing       = prm.get_bool("Timing");
+    probe_points = prm.get("Probe points");
+    sample_lines = prm.get("Sample lines");
+    sample_times = parse_doubles(prm.get("Sample times"));
+    prm.leave_subsection();
+  }
+
+  void
+  VerificationParameters::declare(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Verification");
+    prm.declare_entry(
+      "Exact solution",
+      "none",
+      Selection("none|single crack diffusion"),
+      "'single crack diffusion': paper Ex. 2, P/P0 along the first initial "
+      "crack against Eq. 4.3 (pressure P0 on the crack's start x = x1, "
+      "diffusivity D = K_w k_f/mu_w); written to verification.csv.");
+    prm.declare_entry("Reference pressure P0",
+                      "9.5e6",
+                      Double(1e-300),
+                      "Pressure that normalises the computed and exact "
+                      "pressures [Pa].");
+    prm.declare_entry("Dimensionless times T_d",
+                      "0.1, 0.2, 0.3, 0.5",
+                      List(Double(1e-12)),
+                      "T_d = D t/L^2 at which the profile is compared.");
+    prm.declare_entry("Number of points",
+                      "20",
+                      Integer(1),
+                      "Comparison points x/L = k/n, k = 1..n, along the "
+                      "crack.");
+    prm.declare_entry("Tolerance",
+                      "0.03",
+                      Double(0),
+                      "Target for max |P - P_exact|/P0; the summary says "
+                      "whether it is met.");
+    prm.leave_subsection();
+  }
+
+  void
+  VerificationParameters::parse(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Verification");
+    exact_solution      = prm.get("Exact solution");
+    reference_pressure  = prm.get_double("Reference pressure P0");
+    dimensionless_times = parse_doubles(prm.get("Dimensionless times T_d"));
+    n_points            = prm.get_integer("Number of points");
+    tolerance           = prm.get_double("Tolerance");
+    prm.leave_subsection();
+  }
+
+  void
+  Parameters::declare(ParameterHandler &prm)
+  {
+    prm.declare_entry("Dimension",
+                      "2",
+                      Integer(2, 3),
+                      "2: plane strain / plane flow; 3: three dimensions.");
+    SceneParameters::declare(prm);
+    GeometryParameters::declare(prm);
+    CrackParameters::declare(prm);
+    PeridynamicParameters::declare(prm);
+    MaterialParameters::declare(prm);
+    FractureFlowParameters::declare(prm);
+    FlowBoundaryParameters::declare(prm);
+    InjectionParameters::declare(prm);
+    TimeParameters::declare(prm);
+    LinearSolverParameters::declare(prm);
+    OutputParameters::declare(prm);
+    VerificationParameters::declare(prm);
+  }
+
+  void
+  Parameters::parse(ParameterHandler &prm)
+  {
+    dimension = prm.get_integer("Dimension");
+    scene.parse(prm);
+    geometry.parse(prm);
+    cracks.parse(prm);
+    peridynamics.parse(prm);
+    material.parse(prm);
+    fracture.parse(prm);
+    flow_boundary.parse(prm);
+    injection.parse(prm);
+    time.parse(prm);
+    linear_solver.parse(prm);
+    output.parse(prm);
+    verification.parse(prm);
+  }
+
+  namespace
+  {
+    // deal.II's exception text carries the file, line, entry, value and
+    // pattern in its "additional information"; keep only that part.
+    std::string
+    message_of(const dealii::ExceptionBase &e)
+    {
+      std::ostringstream s;
+      e.print_info(s);
+      std::string text = s.str();
+      while (!text.empty() && (text.back() == '\n' || text.back() == ' '))
+        text.pop_back();
+      while (!text.empty() && (text.front() == '\n' || text.front() == ' '))
+        text.erase(0, 1);
+      return text;
+    }
+  } // namespace
+
+  namespace
+  {
+    // ParameterHandler's JSON keys encode every character that is not a
+    // letter or digit as '_' and two hex digits.
+    std::string
+    demangle(const std::string &s)
+    {
+      std::string out;
+      for (std::size_t i = 0; i < s.size(); ++i)
+        if (s[i] == '_' && i + 2 < s.size())
+          {
+            out += static_cast<char>(std::stoi(s.substr(i + 1, 2), nullptr, 16));
+            i += 2;
+          }
+        else
+          out += s[i];
+      return out;
+    }
+
+    void
+    print_tree(const boost::property_tree::ptree &tree,
+               std::ostream                      &out,
+               const std::string                 &indent)
+    {
+      // Entries first, then subsections, as in a .prm file.
+      for (const auto &[key, node] : tree)
+        if (node.get_optional<std::string>("value"))
+          {
+            for (const auto &line : dealii::Utilities::break_text_into_lines(
+                   node.get<std::string>("documentation", ""), 76))
+              out << indent << "# " << line << '\n';
+            out << indent << "#   default: '"
+                << node.get<std::string>("default_value") << "'  allowed: "
+                << node.get<std::string>("pattern_description") << '\n'
+                << indent << "set " << demangle(key) << " = "
+                << node.get<std::string>("value") << "\n\n";
+          }
+      for (const auto &[key, node] : tree)
+        if (!node.get_optional<std::string>("value"))
+          {
+            out << indent << "subsection " << demangle(key) << '\n';
+            print_tree(node, out, indent + "  ");
+            out << indent << "end\n\n";
+          }
+    }
+  } // namespace
+
+  void
+  Parameters::print_documented(ParameterHandler &prm, std::ostream &out)
+  {
+    std::stringstream json;
+    prm.print_parameters(json, ParameterHandler::JSON);
+    boost::property_tree::ptree tree;
+    boost::property_tree::read_json(json, tree);
+    out << "# hfpd parameters: every entry with its documentation, default "
+           "and allowed values\n\n";
+    print_tree(tree, out, "");
+  }
+
+  void
+  Parameters::read(ParameterHandler &prm, const std::string &filename)
+  {
+    declare(prm);
+    try
+      {
+        prm.parse_input(filename, "", /*skip_undefined=*/false,
+                        /*assert_mandatory_entries_are_found=*/false);
+      }
+    catch (const dealii::ExceptionBase &e)
+      {
+        throw InputError("in parameter file '" + filename + "':\n" +
+                         message_of(e));
+      }
+    parse(prm);
+  }
+
+  void
+  Parameters::read_from_string(ParameterHandler  &prm,
+                               const std::string &text,
+                               const std::string &name)
+  {
+    declare(prm);
+    try
+      {
+        prm.parse_input_from_string(text, name);
+      }
+    catch (const dealii::ExceptionBase &e)
+      {
+        throw InputError("in parameter file '" + name + "':\n" +
+                         message_of(e));
+      }
+    parse(prm);
+  }
+} // namespace hfpd

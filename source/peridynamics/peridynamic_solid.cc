@@ -1,0 +1,255 @@
+#include <deal.II/base/parallel.h>
+#include <deal.II/dofs/dof_tools.h>
+#include <deal.II/fe/fe_values.h>
+#include <deal.II/lac/trilinos_vector.h>
+
+#include <hfpd/peridynamics/peridynamic_solid.h>
+
+#include <cmath>
+#include <map>
+#include <unordered_map>
+
+namespace hfpd
+{
+  template <int dim>
+  PeridynamicSolid<dim>::PeridynamicSolid(const Scene<dim>      &scene,
+                                          const DoFHandler<dim> &node_dofs,
+                                          const MPI_Comm         comm)
+    : scene(scene)
+    , node_dofs(node_dofs)
+    , comm(comm)
+    , mapping(1)
+    , particle_handler(node_dofs.get_triangulation(), mapping, 1)
+  {}
+
+  template <int dim>
+  void
+  PeridynamicSolid<dim>::setup()
+  {
+    create_particles();
+    compute_volumes();
+    halo.build(position, global_index, volume, scene.horizon, comm);
+    position.insert(position.end(), halo.position.begin(), halo.position.end());
+    global_index.insert(global_index.end(),
+                        halo.global_index.begin(),
+                        halo.global_index.end());
+    volume.insert(volume.end(), halo.volume.begin(), halo.volume.end());
+    build_families();
+    update_damage();
+  }
+
+  // One particle per locally owned vertex DoF, inserted into the first
+  // locally owned cell that has it (a DoF is always owned by the owner of
+  // one of its cells). Iterating the particles afterwards gives the cell
+  // (p4est z-curve) order that the families are stored in.
+  template <int dim>
+  void
+  PeridynamicSolid<dim>::create_particles()
+  {
+    const IndexSet &owned = node_dofs.locally_owned_dofs();
+    std::vector<bool> inserted(owned.n_elements(), false);
+    std::multimap<typename Triangulation<dim>::active_cell_iterator,
+                  Particles::Particle<dim>>
+      new_particles;
+    std::vector<types::global_dof_index> dofs(
+      node_dofs.get_fe().n_dofs_per_cell());
+    const auto &reference_cell = node_dofs.get_fe().reference_cell();
+    for (const auto &cell : node_dofs.active_cell_iterators())
+      if (cell->is_locally_owned())
+        {
+          cell->get_dof_indices(dofs);
+          for (const unsigned int v : cell->vertex_indices())
+            {
+              const auto dof = dofs[v]; // Q1: DoF v sits on vertex v
+              if (!owned.is_element(dof) ||
+                  inserted[owned.index_within_set(dof)])
+                continue;
+              inserted[owned.index_within_set(dof)] = true;
+              Particles::Particle<dim> particle(
+                cell->vertex(v), reference_cell.template vertex<dim>(v), dof);
+              new_particles.emplace(
+                typename Triangulation<dim>::active_cell_iterator(cell),
+                particle);
+            }
+        }
+    particle_handler.insert_particles(new_particles);
+
+    position.clear();
+    global_index.clear();
+    for (const auto &particle : particle_handler)
+      {
+        position.push_back(particle.get_location());
+        global_index.push_back(particle.get_id());
+      }
+  }
+
+  // The node volume is the integral of its Q1 shape function (the lumped
+  // mass): a quarter cell at a 2D corner, half a cell on an edge. The nodes
+  // sit at the vertices, so this keeps sum V = |domain|.
+  template <int dim>
+  void
+  PeridynamicSolid<dim>::compute_volumes()
+  {
+    TrilinosWrappers::MPI::Vector lumped(node_dofs.locally_owned_dofs(), comm);
+    std::vector<types::global_dof_index> dofs(
+      node_dofs.get_fe().n_dofs_per_cell());
+    for (const auto &cell : node_dofs.active_cell_iterators())
+      if (cell->is_locally_owned())
+        {
+          cell->get_dof_indices(dofs);
+          const double share = cell->measure() / dofs.size();
+          for (const auto dof : dofs)
+            lumped[dof] += share;
+        }
+    lumped.compress(VectorOperation::add);
+    volume.resize(position.size());
+    for (std::size_t i = 0; i < position.size(); ++i)
+      volume[i] = lumped[global_index[i]];
+  }
+
+  // Families by a bucket grid of cell size delta: each node looks at the
+  // 3^dim buckets around it. Owned and halo nodes are both candidates.
+  template <int dim>
+  void
+  PeridynamicSolid<dim>::build_families()
+  {
+    const double delta = scene.horizon;
+    const double reach = delta * (1 + 1e-10); // nodes at exactly delta count
+    std::array<long, dim> n_buckets;
+    for (unsigned int d = 0; d < dim; ++d)
+      n_buckets[d] = static_cast<long>(
+                       (scene.upper_right[d] - scene.lower_left[d]) / delta) +
+                     1;
+    const auto bucket_of = [&](const Point<dim> &p) {
+      std::array<long, dim> b;
+      for (unsigned int d = 0; d < dim; ++d)
+        b[d] = std::min<long>(
+          n_buckets[d] - 1,
+          std::max<long>(
+            0, static_cast<long>((p[d] - scene.lower_left[d]) / delta)));
+      return b;
+    };
+    const auto key_of = [&](const std::array<long, dim> &b) {
+      long k = 0;
+      for (int d = dim - 1; d >= 0; --d)
+        k = k * n_buckets[d] + b[d];
+      return k;
+    };
+    std::unordered_map<long, std::vector<std::int32_t>> buckets;
+    for (std::size_t j = 0; j < position.size(); ++j)
+      buckets[key_of(bucket_of(position[j]))].push_back(j);
+
+    const std::size_t n_owned = n_owned_nodes();
+    bonds                     = BondFamilies();
+    bonds.offsets.assign(1, 0);
+    for (std::size_t i = 0; i < n_owned; ++i)
+      {
+        const auto center = bucket_of(position[i]);
+        std::array<long, dim> b;
+        const auto visit = [&](const std::array<long, dim> &bucket) {
+          const auto it = buckets.find(key_of(bucket));
+          if (it == buckets.end())
+            return;
+          for (const std::int32_t j : it->second)
+            {
+              if (j == static_cast<std::int32_t>(i))
+                continue;
+              const double r = position[i].distance(position[j]);
+              if (r > reach)
+                continue;
+              bonds.neighbour.push_back(j);
+              bonds.length.push_back(r);
+              bonds.weighted_volume.push_back(
+                std::exp(-r * r / (delta * delta)) * volume[j]);
+              bonds.broken.push_back(
+                scene.bond_is_cut(position[i], position[j]) ? 1 : 0);
+            }
+        };
+        // Loop over the 3^dim neighbouring buckets.
+        for (int o0 = -1; o0 <= 1; ++o0)
+          for (int o1 = -1; o1 <= 1; ++o1)
+            for (int o2 = (dim == 3 ? -1 : 0); o2 <= (dim == 3 ? 1 : 0); ++o2)
+              {
+                const int offset[3] = {o0, o1, o2};
+                bool      valid     = true;
+                for (unsigned int d = 0; d < dim; ++d)
+                  {
+                    b[d]  = center[d] + offset[d];
+                    valid = valid && b[d] >= 0 && b[d] < n_buckets[d];
+                  }
+                if (valid)
+                  visit(b);
+              }
+        // Sort each family by the neighbours' global index, so that the sums
+        // run in the same order whatever the partition.
+        const std::size_t begin = bonds.offsets.back();
+        const std::size_t end   = bonds.neighbour.size();
+        std::vector<std::size_t> order(end - begin);
+        for (std::size_t k = 0; k < order.size(); ++k)
+          order[k] = begin + k;
+        std::sort(order.begin(), order.end(), [&](auto a, auto c) {
+          return global_index[bonds.neighbour[a]] <
+                 global_index[bonds.neighbour[c]];
+        });
+        // Permute this family's slice of each array.
+        const auto permute_slice = [&](auto &array) {
+          using T = typename std::decay_t<decltype(array)>::value_type;
+          std::vector<T> slice(array.begin() + begin, array.begin() + end);
+          for (std::size_t k = 0; k < order.size(); ++k)
+            array[begin + k] = slice[order[k] - begin];
+        };
+        permute_slice(bonds.neighbour);
+        permute_slice(bonds.length);
+        permute_slice(bonds.weighted_volume);
+        permute_slice(bonds.broken);
+        bonds.offsets.push_back(end);
+      }
+  }
+
+  template <int dim>
+  void
+  PeridynamicSolid<dim>::update_damage()
+  {
+    const std::size_t n_owned = n_owned_nodes();
+    damage.resize(n_owned);
+    parallel::apply_to_subranges(
+      0,
+      n_owned,
+      [&](const std::size_t begin, const std::size_t end) {
+        for (std::size_t i = begin; i < end; ++i)
+          {
+            double intact = 0, all = 0;
+            for (auto k = bonds.offsets[i]; k < bonds.offsets[i + 1]; ++k)
+              {
+                all += bonds.weighted_volume[k];
+                intact += bonds.broken[k] ? 0 : bonds.weighted_volume[k];
+              }
+            damage[i] = (all > 0) ? 1 - intact / all : 0;
+          }
+      },
+      1000);
+    // The particles carry their damage for Particles::DataOut.
+    std::size_t i = 0;
+    for (auto &particle : particle_handler)
+      particle.get_properties()[0] = damage[i++];
+  }
+
+  template <int dim>
+  void
+  PeridynamicSolid<dim>::copy_damage_to(
+    TrilinosWrappers::MPI::Vector &node_field) const
+  {
+    for (std::size_t i = 0; i < damage.size(); ++i)
+      node_field[global_index[i]] = damage[i];
+  }
+
+  template <int dim>
+  types::global_dof_index
+  PeridynamicSolid<dim>::n_global_bonds() const
+  {
+    return Utilities::MPI::sum<types::global_dof_index>(bonds.n_bonds(), comm);
+  }
+
+  template class PeridynamicSolid<2>;
+  template class PeridynamicSolid<3>;
+} // namespace hfpd

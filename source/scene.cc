@@ -1,0 +1,291 @@
+#include <deal.II/base/utilities.h>
+#include <deal.II/grid/grid_generator.h>
+
+#include <hfpd/scene.h>
+
+#include <cmath>
+#include <sstream>
+
+namespace hfpd
+{
+  namespace
+  {
+    std::vector<std::string>
+    split(const std::string &text, const char delimiter)
+    {
+      std::vector<std::string> items;
+      for (const auto &item : Utilities::split_string_list(text, delimiter))
+        if (!item.empty())
+          items.push_back(item);
+      return items;
+    }
+
+    std::string
+    to_string(const double x)
+    {
+      std::ostringstream s;
+      s << x;
+      return s.str();
+    }
+
+    std::string
+    variables(const unsigned int dim)
+    {
+      return dim == 2 ? "x,y,t" : "x,y,z,t";
+    }
+
+    // Parse an expression once and evaluate it, so that a malformed
+    // expression is refused before the run starts.
+    template <int dim>
+    std::shared_ptr<FunctionParser<dim>>
+    make_function(const std::string &expression,
+                  const std::string &entry,
+                  const std::string &vars)
+    {
+      auto f = std::make_shared<FunctionParser<dim>>(1);
+      try
+        {
+          f->initialize(vars, expression, {{"pi", numbers::PI}}, true);
+          Point<dim> p;
+          const double v = f->value(p);
+          (void)v;
+        }
+      catch (...)
+        {
+          throw InputError("entry '" + entry + "': cannot parse '" +
+                           expression + "' as a function of " + vars +
+                           " (muparser syntax, e.g. '9.5e6' or '1e-3*t').");
+        }
+      return f;
+    }
+  } // namespace
+
+  template <int dim>
+  Point<dim>
+  parse_point(const std::string &text, const std::string &entry)
+  {
+    const auto coordinates = split(text, ',');
+    if (coordinates.size() != dim)
+      throw InputError("entry '" + entry + "': '" + text + "' has " +
+                       std::to_string(coordinates.size()) +
+                       " coordinates; a " + std::to_string(dim) +
+                       "D scene needs " + std::to_string(dim) + ".");
+    Point<dim> p;
+    for (unsigned int d = 0; d < dim; ++d)
+      try
+        {
+          p[d] = Utilities::string_to_double(coordinates[d]);
+        }
+      catch (...)
+        {
+          throw InputError("entry '" + entry + "': '" + coordinates[d] +
+                           "' in '" + text + "' is not a number.");
+        }
+    return p;
+  }
+
+  template <int dim>
+  Scene<dim>::Scene(const Parameters &prm)
+  {
+    const auto &g = prm.geometry;
+    lower_left    = parse_point<dim>(g.lower_left, "Geometry/Lower left corner");
+    upper_right = parse_point<dim>(g.upper_right, "Geometry/Upper right corner");
+    dx          = g.grid_spacing;
+    const char *axis = "xyz";
+    for (unsigned int d = 0; d < dim; ++d)
+      {
+        const double length = upper_right[d] - lower_left[d];
+        if (!(length > 0))
+          throw InputError("Geometry: the upper right corner must exceed the "
+                           "lower left corner in " +
+                           std::string(1, axis[d]) + " (side length " +
+                           to_string(length) + ").");
+        const double cells = length / dx;
+        n_cells[d]         = static_cast<unsigned int>(std::round(cells));
+        if (n_cells[d] == 0 || std::abs(cells - n_cells[d]) > 1e-8 * cells)
+          throw InputError("entry 'Geometry/Grid spacing dx' = " +
+                           to_string(dx) + " does not divide the " +
+                           std::string(1, axis[d]) + " side of length " +
+                           to_string(length) + " (" + to_string(cells) +
+                           " cells); the side length over dx must be an "
+                           "integer.");
+      }
+
+    horizon = prm.peridynamics.horizon_ratio * dx;
+    if (horizon < dx)
+      throw InputError("entry 'Peridynamics/Horizon ratio m' = " +
+                       to_string(prm.peridynamics.horizon_ratio) +
+                       " gives a horizon smaller than dx; m must be >= 1.");
+
+    if (!(prm.fracture.c1 < prm.fracture.c2))
+      throw InputError("entries 'Fracture flow/Damage threshold c1' = " +
+                       to_string(prm.fracture.c1) + " and 'c2' = " +
+                       to_string(prm.fracture.c2) +
+                       ": c1 must be smaller than c2.");
+
+    const auto parse_cracks = [&](const std::string &text,
+                                  const std::string &entry) {
+      std::vector<LineSegment> cracks;
+      for (const auto &segment : split(text, ';'))
+        {
+          const auto ends = split(segment, ':');
+          if (ends.size() != 2)
+            throw InputError("entry '" + entry + "': '" + segment +
+                             "' is not a segment 'x1, y1 : x2, y2'.");
+          LineSegment s;
+          s.a = parse_point<2>(ends[0], entry);
+          s.b = parse_point<2>(ends[1], entry);
+          if (s.length() == 0)
+            throw InputError("entry '" + entry + "': segment '" + segment +
+                             "' has zero length.");
+          for (const Point<2> &e : {s.a, s.b})
+            {
+              Point<dim> p;
+              p[0] = e[0];
+              p[1] = e[1];
+              if (dim == 3)
+                p[dim - 1] = lower_left[dim - 1];
+              if (!contains(p))
+                throw InputError("entry '" + entry + "': segment '" +
+                                 segment + "' leaves the domain.");
+            }
+          cracks.push_back(s);
+        }
+      return cracks;
+    };
+    initial_cracks =
+      parse_cracks(prm.cracks.initial_cracks, "Cracks/Initial cracks");
+    natural_cracks =
+      parse_cracks(prm.cracks.natural_cracks, "Cracks/Natural cracks");
+
+    for (unsigned int s = 0; s < 2 * dim; ++s)
+      {
+        const auto &side = prm.flow_boundary.sides[s];
+        const std::string entry = std::string("Flow boundary conditions/") +
+                                  FlowBoundaryParameters::side_names[s] +
+                                  "/Value";
+        flow_sides[s].prescribed_pressure = (side.type == "pressure");
+        flow_sides[s].value =
+          make_function<dim>(side.expression, entry, variables(dim));
+      }
+
+    const auto points = split(prm.injection.points, ';');
+    const auto rates  = split(prm.injection.rates, ';');
+    if (points.size() != rates.size())
+      throw InputError("entries 'Injection/Points' and 'Injection/Rates': " +
+                       std::to_string(points.size()) + " points but " +
+                       std::to_string(rates.size()) +
+                       " rates; give one rate per point.");
+    for (unsigned int i = 0; i < points.size(); ++i)
+      {
+        Source source;
+        source.location = parse_point<dim>(points[i], "Injection/Points");
+        if (!contains(source.location))
+          throw InputError("entry 'Injection/Points': '" + points[i] +
+                           "' lies outside the domain.");
+        auto rate = std::make_shared<FunctionParser<1>>(1);
+        try
+          {
+            rate->initialize("t", rates[i], {{"pi", numbers::PI}}, true);
+            const double v = rate->value(Point<1>());
+            (void)v;
+          }
+        catch (...)
+          {
+            throw InputError("entry 'Injection/Rates': cannot parse '" +
+                             rates[i] + "' as a function of t.");
+          }
+        source.rate = rate;
+        sources.push_back(source);
+      }
+
+    for (const auto &text : split(prm.output.probe_points, ';'))
+      {
+        const Point<dim> p = parse_point<dim>(text, "Output/Probe points");
+        if (!contains(p))
+          throw InputError("entry 'Output/Probe points': '" + text +
+                           "' lies outside the domain.");
+        probes.push_back(p);
+      }
+
+    for (const auto &text : split(prm.output.sample_lines, ';'))
+      {
+        const auto parts = split(text, ':');
+        if (parts.size() != 3)
+          throw InputError("entry 'Output/Sample lines': '" + text +
+                           "' is not 'x1, y1 : x2, y2 : n'.");
+        SampleLine line;
+        line.start = parse_point<dim>(parts[0], "Output/Sample lines");
+        line.end   = parse_point<dim>(parts[1], "Output/Sample lines");
+        const int n = Utilities::string_to_int(parts[2]);
+        if (n < 2)
+          throw InputError("entry 'Output/Sample lines': '" + text +
+                           "' needs at least 2 points.");
+        line.n_points = n;
+        if (!contains(line.start) || !contains(line.end))
+          throw InputError("entry 'Output/Sample lines': '" + text +
+                           "' leaves the domain.");
+        sample_lines.push_back(line);
+      }
+    for (const double t : prm.output.sample_times)
+      if (t > prm.time.end_time)
+        throw InputError("entry 'Output/Sample times': " + to_string(t) +
+                         " lies after 'Time/End time' = " +
+                         to_string(prm.time.end_time) + ".");
+  }
+
+  template <int dim>
+  bool
+  Scene<dim>::contains(const Point<dim> &p, const double tolerance) const
+  {
+    for (unsigned int d = 0; d < dim; ++d)
+      {
+        const double slack = tolerance * (upper_right[d] - lower_left[d]);
+        if (p[d] < lower_left[d] - slack || p[d] > upper_right[d] + slack)
+          return false;
+      }
+    return true;
+  }
+
+  template <int dim>
+  bool
+  Scene<dim>::bond_is_cut(const Point<dim> &p, const Point<dim> &q) const
+  {
+    const Point<2> p2(p[0], p[1]), q2(q[0], q[1]);
+    for (const auto *cracks : {&initial_cracks, &natural_cracks})
+      for (const auto &c : *cracks)
+        if (c.cuts(p2, q2))
+          return true;
+    return false;
+  }
+
+  template <int dim>
+  void
+  Scene<dim>::create_mesh(
+    parallel::distributed::Triangulation<dim> &tria) const
+  {
+    unsigned int refinements = 0;
+    std::vector<unsigned int> coarse(n_cells.begin(), n_cells.end());
+    // Keep at least two coarse cells per direction where possible, so that
+    // p4est has trees to distribute.
+    while (true)
+      {
+        bool all_even = true;
+        for (const unsigned int n : coarse)
+          all_even = all_even && (n % 2 == 0) && (n / 2 >= 2);
+        if (!all_even)
+          break;
+        for (unsigned int &n : coarse)
+          n /= 2;
+        ++refinements;
+      }
+    GridGenerator::subdivided_hyper_rectangle(
+      tria, coarse, lower_left, upper_right, /*colorize=*/true);
+    tria.refine_global(refinements);
+  }
+
+  template class Scene<2>;
+  template class Scene<3>;
+  template Point<2> parse_point<2>(const std::string &, const std::string &);
+  template Point<3> parse_point<3>(const std::string &, const std::string &);
+} // namespace hfpd
