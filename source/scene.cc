@@ -186,7 +186,8 @@ namespace hfpd
         auto rate = std::make_shared<FunctionParser<1>>(1);
         try
           {
-            rate->initialize("t", rates[i], {{"pi", numbers::PI}}, true);
+            // The rate is a function of time alone: t is its only variable.
+            rate->initialize("t", rates[i], {{"pi", numbers::PI}}, false);
             const double v = rate->value(Point<1>());
             (void)v;
           }

@@ -49,6 +49,16 @@ namespace hfpd
     system_rhs.reinit(owned, comm);
     solution.reinit(owned, relevant, comm);
     old_solution.reinit(owned, relevant, comm);
+    // Initial state: p = 0 inside, the prescribed pressures on their sides
+    // already at t = 0. A load applied "suddenly" thus acts from t = 0+,
+    // and the consistent storage matrix does not see a jump of the boundary
+    // values in the first step (which would leave undershoots in nearly
+    // impermeable regions that never diffuse away).
+    {
+      TrilinosWrappers::MPI::Vector initial(owned, comm);
+      constraints.distribute(initial);
+      solution = initial;
+    }
 
     for (const auto &cell : dofs.active_cell_iterators())
       if (cell->is_locally_owned())

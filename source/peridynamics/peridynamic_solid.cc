@@ -107,7 +107,7 @@ namespace hfpd
       volume[i] = lumped[global_index[i]];
   }
 
-  // Families by a bucket grid of cell size delta: each node looks at the
+  // Families by a bucket grid of cell size about delta: each node looks at the
   // 3^dim buckets around it. Owned and halo nodes are both candidates.
   template <int dim>
   void
@@ -115,10 +115,14 @@ namespace hfpd
   {
     const double delta = scene.horizon;
     const double reach = delta * (1 + 1e-10); // nodes at exactly delta count
+    // Buckets a little wider than the reach: two nodes within reach then
+    // always lie in the same or adjacent buckets, even where rounding puts a
+    // node at an exact multiple of delta on either side of a bucket edge.
+    const double bucket = delta * (1 + 1e-6);
     std::array<long, dim> n_buckets;
     for (unsigned int d = 0; d < dim; ++d)
       n_buckets[d] = static_cast<long>(
-                       (scene.upper_right[d] - scene.lower_left[d]) / delta) +
+                       (scene.upper_right[d] - scene.lower_left[d]) / bucket) +
                      1;
     const auto bucket_of = [&](const Point<dim> &p) {
       std::array<long, dim> b;
@@ -126,7 +130,7 @@ namespace hfpd
         b[d] = std::min<long>(
           n_buckets[d] - 1,
           std::max<long>(
-            0, static_cast<long>((p[d] - scene.lower_left[d]) / delta)));
+            0, static_cast<long>((p[d] - scene.lower_left[d]) / bucket)));
       return b;
     };
     const auto key_of = [&](const std::array<long, dim> &b) {
