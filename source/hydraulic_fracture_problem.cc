@@ -64,6 +64,7 @@ namespace hfpd
   {
     TimerOutput::Scope t(timer, "setup");
     scene.create_mesh(tria);
+    flow.attach_timer(timer);
     flow.setup();
     if (scene.has_cracks())
       {

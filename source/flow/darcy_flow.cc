@@ -13,10 +13,24 @@
 #include <hfpd/point_locator.h>
 
 #include <cmath>
+#include <optional>
 #include <sstream>
 
 namespace hfpd
 {
+  namespace
+  {
+    // A timer section that exists only when a timer is attached.
+    std::optional<TimerOutput::Scope>
+    section(TimerOutput *timer, const std::string &name)
+    {
+      std::optional<TimerOutput::Scope> scope;
+      if (timer)
+        scope.emplace(*timer, name);
+      return scope;
+    }
+  } // namespace
+
   template <int dim>
   DarcyFlow<dim>::DarcyFlow(
     const Scene<dim>                                &scene,
@@ -64,6 +78,10 @@ namespace hfpd
       if (cell->is_locally_owned())
         {
           q1_element_matrices<dim>(cell, mass, stiffness);
+          lumped_mass.assign(mass.m(), 0.);
+          for (unsigned int i = 0; i < mass.m(); ++i)
+            for (unsigned int j = 0; j < mass.n(); ++j)
+              lumped_mass[j] += mass(i, j);
           break;
         }
 
@@ -234,6 +252,7 @@ namespace hfpd
               control,
               TrilinosWrappers::SolverDirect::AdditionalData(false,
                                                              "Amesos_Klu"));
+            const auto scope = section(timer, "flow: preconditioner set-up");
             direct->initialize(system_matrix);
           }
         direct->solve(x, system_rhs);
@@ -248,8 +267,10 @@ namespace hfpd
             data.higher_order_elements = false;
             data.smoother_sweeps       = 2;
             data.aggregation_threshold = 0.02;
+            const auto scope = section(timer, "flow: preconditioner set-up");
             amg->initialize(system_matrix, data);
           }
+        const auto scope = section(timer, "flow: CG");
         SolverCG<TrilinosWrappers::MPI::Vector> cg(control);
         cg.solve(system_matrix, x, system_rhs, *amg);
         iterations = control.last_step();
@@ -263,6 +284,14 @@ namespace hfpd
   void
   DarcyFlow<dim>::check_finite(const double time) const
   {
+    // A scan of the local (owned and ghost) entries is cheap; the search for
+    // the place only runs on failure.
+    const auto &local = solution.trilinos_vector();
+    bool        finite = true;
+    for (int k = 0; k < local.MyLength(); ++k)
+      finite = finite && std::isfinite(local[0][k]);
+    if (Utilities::MPI::min(finite ? 1 : 0, comm) == 1)
+      return;
     bool   bad = false;
     Point<dim> where;
     const MappingQ<dim> mapping(1);
@@ -275,8 +304,6 @@ namespace hfpd
               where = cell->vertex(v);
               break;
             }
-    if (Utilities::MPI::max(bad ? 1 : 0, comm) == 0)
-      return;
     std::ostringstream message;
     message << "the pressure is not finite at t = " << time << " s";
     if (bad)
@@ -294,13 +321,34 @@ namespace hfpd
     old_solution = solution;
     make_constraints(time + dt);
     const bool with_matrix = properties_changed || dt != matrix_dt;
-    assemble(time, dt, coupling, with_matrix);
+    {
+      const auto scope = section(timer, "flow: assembly");
+      assemble(time, dt, coupling, with_matrix);
+    }
     if (with_matrix)
       {
+        // ML's aggregation and smoothers have absolute thresholds: with
+        // entries of size k/mu ~ 1e-9 its V-cycle degrades (CG iterations
+        // 18, 29, 50 on 250^2, 500^2, 1000^2 instead of about 10). Scaling
+        // the system by its mean diagonal changes nothing else.
+        double diagonal_sum = 0;
+        for (const auto i : owned)
+          diagonal_sum += std::abs(system_matrix.diag_element(i));
+        matrix_scale = Utilities::MPI::sum(diagonal_sum, comm) / dofs.n_dofs();
+        if (!(matrix_scale > 0) || !std::isfinite(matrix_scale))
+          {
+            std::ostringstream message;
+            message << "the pressure matrix has a mean diagonal of "
+                    << matrix_scale << " at t = " << time + dt
+                    << " s: check storage and permeability";
+            throw NumericalError(message.str());
+          }
+        system_matrix /= matrix_scale;
         amg.reset();
         direct.reset();
         matrix_dt = dt;
       }
+    system_rhs /= matrix_scale;
     StepReport report;
     try
       {
@@ -318,6 +366,7 @@ namespace hfpd
                    "try 'Type = direct'";
         throw NumericalError(message.str());
       }
+    const auto scope = section(timer, "flow: checks and balance");
     check_finite(time + dt);
     const StepReport b = balance(time, dt, coupling);
     report.injected         = b.injected;
@@ -348,27 +397,32 @@ namespace hfpd
     std::vector<types::global_dof_index> dof_indices(n);
     double stored = 0, injected = 0, constrained_residual = 0,
            free_residual = 0;
+    std::vector<double> r(n), p_new(n), p_old(n);
+    Vector<double>      f(n);
     for (const auto &cell : dofs.active_cell_iterators())
       if (cell->is_locally_owned())
         {
           const auto  &p = coupling[cell->active_cell_index()];
           const double s = p.storage, h = p.permeability / mu_w;
           cell->get_dof_indices(dof_indices);
-          std::vector<double> r(n, 0.);
-          Vector<double>      f(n);
+          std::fill(r.begin(), r.end(), 0.);
+          f = 0;
           add_boundary_inflow(cell, time, dt, face_values, f);
+          for (unsigned int j = 0; j < n; ++j)
+            {
+              p_new[j] = solution[dof_indices[j]];
+              p_old[j] = old_solution[dof_indices[j]];
+            }
           for (unsigned int i = 0; i < n; ++i)
             {
               for (unsigned int j = 0; j < n; ++j)
                 {
-                  const double p_new = solution[dof_indices[j]];
-                  const double p_old = old_solution[dof_indices[j]];
                   const double storage_term =
-                    s * mass(i, j) * (p_new - p_old);
+                    s * mass(i, j) * (p_new[j] - p_old[j]);
                   stored += storage_term;
                   r[i] += storage_term +
                           dt * h * stiffness(i, j) *
-                            (theta * p_new + (1 - theta) * p_old);
+                            (theta * p_new[j] + (1 - theta) * p_old[j]);
                 }
               r[i] -= f(i);
               injected += f(i);
@@ -412,9 +466,9 @@ namespace hfpd
         {
           const double s = coupling[cell->active_cell_index()].storage;
           cell->get_dof_indices(dof_indices);
-          for (unsigned int i = 0; i < n; ++i)
-            for (unsigned int j = 0; j < n; ++j)
-              stored += s * mass(i, j) * solution[dof_indices[j]];
+          // The rows of M sum to the lumped mass: int s p = sum_j s m_j p_j.
+          for (unsigned int j = 0; j < n; ++j)
+            stored += s * lumped_mass[j] * solution[dof_indices[j]];
         }
     return Utilities::MPI::sum(stored, comm);
   }

@@ -11,6 +11,7 @@
 #define hfpd_darcy_flow_h
 
 #include <deal.II/base/index_set.h>
+#include <deal.II/base/timer.h>
 #include <deal.II/distributed/tria.h>
 #include <deal.II/dofs/dof_handler.h>
 #include <deal.II/fe/fe_q.h>
@@ -64,6 +65,14 @@ namespace hfpd
             const double                           dt,
             const DamagePermeabilityCoupling<dim> &coupling,
             const bool                             properties_changed);
+
+    /// Time the parts of a step (assembly, preconditioner set-up, solve,
+    /// balance) in @p timer's sections "flow: ...".
+    void
+    attach_timer(TimerOutput &t)
+    {
+      timer = &t;
+    }
 
     /// int s p dOmega with the current properties.
     double
@@ -133,8 +142,11 @@ namespace hfpd
     std::unique_ptr<TrilinosWrappers::PreconditionAMG> amg;
     std::unique_ptr<TrilinosWrappers::SolverDirect>    direct;
     double                                           matrix_dt = -1;
+    double                                           matrix_scale = 1;
+    TimerOutput                                     *timer     = nullptr;
 
-    FullMatrix<double> mass, stiffness; // unit-coefficient element matrices
+    FullMatrix<double>  mass, stiffness; // unit-coefficient element matrices
+    std::vector<double> lumped_mass;     // row sums of mass
 
     /// A point source on this rank: its cell's DoFs and shape values.
     struct LocatedSource
