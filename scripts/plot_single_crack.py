@@ -19,6 +19,7 @@ runs = [
     ("single_crack_diffusion_coarse", "coarse: dx = 10 mm, delta = 30 mm, theta = 0.5"),
     ("single_crack_diffusion_fine", "fine: dx = 5 mm, delta = 15 mm, theta = 0.5"),
     ("single_crack_diffusion_fine_theta1", "fine, theta = 1"),
+    ("single_crack_diffusion_fine_lumped", "fine, theta = 0.5, lumped storage"),
 ]
 L = 1.0
 D = 2.2e9 * (3e-5) ** 2 / 12 / 1e-3
@@ -52,7 +53,7 @@ fig, axes = plt.subplots(2, 2, figsize=(10, 7.5), sharex=True, sharey=True)
 times = sorted(data[runs[1][0]].keys())
 xs = [i / 200 for i in range(201)]
 markers = {"single_crack_diffusion_coarse": "s", "single_crack_diffusion_fine": "o",
-           "single_crack_diffusion_fine_theta1": "x"}
+           "single_crack_diffusion_fine_theta1": "x", "single_crack_diffusion_fine_lumped": "+"}
 for ax, t in zip(axes.flat, times):
     T = D * t / L ** 2
     ax.plot(xs, [exact(x, T) for x in xs], "k-", label="exact (Eq. 4.3)")
@@ -73,13 +74,15 @@ fig.savefig(figure, dpi=110)
 
 with open(table, "w") as out:
     out.write("| run | " + " | ".join(f"T_d = {D * t / L ** 2:.1f}" for t in times) +
-              " | worst | wall time [s] |\n")
-    out.write("|---" * (len(times) + 3) + "|\n")
+              " | worst | min p/P0 over the run | wall time [s] |\n")
+    out.write("|---" * (len(times) + 4) + "|\n")
     for name, label in runs:
         errors = []
         for t in times:
             rows = data[name][min(data[name].keys(), key=lambda s: abs(s - t))]
             errors.append(max(float(r["abs_error"]) for r in rows))
+        stats = list(csv.DictReader(open(os.path.join(results, name, "statistics.csv"))))
+        p_min = min(float(r["p_min"]) for r in stats) / 9.5e6
         out.write(f"| {label} | " + " | ".join(f"{e:.4f}" for e in errors) +
-                  f" | {max(errors):.4f} | {wall.get(name, '-')} |\n")
+                  f" | {max(errors):.4f} | {p_min:.3f} | {wall.get(name, '-')} |\n")
 print(open(table).read())

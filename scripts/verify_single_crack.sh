@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Paper Ex. 2 verification: runs the fine and coarse scenes and the fine
-# scene with theta = 1, then tabulates the errors and plots the profiles.
+# scene with theta = 1 and with a lumped storage matrix, then tabulates the errors and plots the profiles.
 # Writes doc/figures/single_crack_diffusion.png and
 # doc/single_crack_diffusion_table.md. Usage (after scripts/hfpd.sh):
 #   bash scripts/verify_single_crack.sh
@@ -11,9 +11,13 @@ mkdir -p doc/figures "$results"
 sed -e 's/set Theta     = 0.5/set Theta     = 1/' \
     -e 's|single_crack_diffusion_fine$|single_crack_diffusion_fine_theta1|' \
     prm/single_crack_diffusion_fine.prm > "$results/single_crack_diffusion_fine_theta1.prm"
+sed -e 's/set Theta     = 0.5/set Theta     = 0.5\n  set Storage matrix = lumped/' \
+    -e 's|single_crack_diffusion_fine$|single_crack_diffusion_fine_lumped|' \
+    prm/single_crack_diffusion_fine.prm > "$results/single_crack_diffusion_fine_lumped.prm"
 timing=""
 for scene in prm/single_crack_diffusion_coarse.prm prm/single_crack_diffusion_fine.prm \
-             "$results/single_crack_diffusion_fine_theta1.prm"; do
+             "$results/single_crack_diffusion_fine_theta1.prm" \
+             "$results/single_crack_diffusion_fine_lumped.prm"; do
   name=$(basename "$scene" .prm)
   start=$(date +%s.%N)
   ./build/hfpd "$scene" > "$results/$name.log"

@@ -346,6 +346,14 @@ namespace hfpd
                       "Theta of the time scheme (Eq. 3.3.2): 1 implicit "
                       "Euler (safe), 0.5 Crank-Nicolson (oscillates after "
                       "sudden loads).");
+    prm.declare_entry(
+      "Storage matrix",
+      "consistent",
+      Selection("consistent|lumped"),
+      "'consistent': S = int N^T s N as in the paper (Eq. 3.1.4); 'lumped': "
+      "its row sums on the diagonal, which keeps p between its boundary and "
+      "initial values where storage dominates (nearly impermeable rock next "
+      "to a crack, small dt), at the price of a little more smearing.");
     prm.leave_subsection();
   }
 
@@ -353,9 +361,10 @@ namespace hfpd
   TimeParameters::parse(ParameterHandler &prm)
   {
     prm.enter_subsection("Time");
-    end_time  = prm.get_double("End time");
-    time_step = prm.get_double("Time step");
-    theta     = prm.get_double("Theta");
+    end_time       = prm.get_double("End time");
+    time_step      = prm.get_double("Time step");
+    theta          = prm.get_double("Theta");
+    storage_matrix = prm.get("Storage matrix");
     prm.leave_subsection();
   }
 

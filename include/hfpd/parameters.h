@@ -104,9 +104,10 @@ namespace hfpd
 
   struct TimeParameters
   {
-    double end_time;
-    double time_step;
-    double theta;
+    double      end_time;
+    double      time_step;
+    double      theta;
+    std::string storage_matrix;
     static void declare(ParameterHandler &prm);
     void        parse(ParameterHandler &prm);
   };

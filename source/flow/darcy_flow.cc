@@ -82,6 +82,12 @@ namespace hfpd
           for (unsigned int i = 0; i < mass.m(); ++i)
             for (unsigned int j = 0; j < mass.n(); ++j)
               lumped_mass[j] += mass(i, j);
+          if (prm.time.storage_matrix == "lumped")
+            {
+              mass = 0;
+              for (unsigned int i = 0; i < mass.m(); ++i)
+                mass(i, i) = lumped_mass[i];
+            }
           break;
         }
 

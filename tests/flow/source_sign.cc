@@ -1,6 +1,7 @@
 // Sign convention of the flow step: a positive injection rate raises the
 // pressure, and with impermeable sides the stored fluid int s p equals the
-// injected volume. Also checks that a pressure side lets the fluid out.
+// injected volume. Also checks that a pressure side lets the fluid out, with
+// the consistent and the lumped storage matrix.
 #include <deal.II/distributed/tria.h>
 
 #include <hfpd/coupling/damage_permeability_coupling.h>
@@ -12,7 +13,7 @@
 using namespace dealii;
 
 void
-check(std::ofstream &log, const std::string &right_side)
+check(std::ofstream &log, const std::string &right_side, const std::string &storage)
 {
   const hfpd::Parameters prm = parameters_from(
     "subsection Geometry\n set Upper right corner = 1, 1\n"
@@ -22,7 +23,7 @@ check(std::ofstream &log, const std::string &right_side)
     "subsection Injection\n set Points = 0.5, 0.5\n set Rates = 1e-3\nend\n"
     "subsection Flow boundary conditions\n subsection Right\n" +
     right_side + "\n end\nend\n"
-    "subsection Time\n set Theta = 1\nend\n");
+    "subsection Time\n set Theta = 1\n set Storage matrix = " + storage + "\nend\n");
   hfpd::Scene<2>                          scene(prm);
   parallel::distributed::Triangulation<2> tria(MPI_COMM_WORLD);
   scene.create_mesh(tria);
@@ -40,7 +41,7 @@ check(std::ofstream &log, const std::string &right_side)
       inflow += r.boundary_inflow;
     }
   const auto p = at.evaluate(flow.pressure());
-  log << "right side '" << right_side << "'" << std::endl
+  log << "right side '" << right_side << "', " << storage << " storage" << std::endl
       << "  p(source) > 0: " << (p[0] > 0 ? "yes" : "NO")
       << ", p(source) > p(corner) >= 0: "
       << (p[0] > p[1] && p[1] >= -1e-9 * p[0] ? "yes" : "NO") << std::endl
@@ -55,6 +56,7 @@ main(int argc, char **argv)
 {
   Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
   std::ofstream                   &log = initlog();
-  check(log, "set Type = flux");
-  check(log, "set Type = pressure");
+  check(log, "set Type = flux", "consistent");
+  check(log, "set Type = pressure", "consistent");
+  check(log, "set Type = pressure", "lumped");
 }
