@@ -13,7 +13,7 @@
 #include <hfpd/coupling/damage_permeability_coupling.h>
 #include <hfpd/flow/darcy_flow.h>
 #include <hfpd/output/csv_file.h>
-#include <hfpd/output/point_evaluator.h>
+#include <hfpd/point_evaluator.h>
 #include <hfpd/parameters.h>
 #include <hfpd/peridynamics/peridynamic_solid.h>
 #include <hfpd/scene.h>

@@ -10,7 +10,6 @@
 
 #include <hfpd/flow/darcy_flow.h>
 #include <hfpd/flow/q1_element_matrices.h>
-#include <hfpd/point_locator.h>
 
 #include <cmath>
 #include <optional>
@@ -91,19 +90,10 @@ namespace hfpd
           break;
         }
 
-    located_sources.clear();
-    for (unsigned int s = 0; s < scene.sources.size(); ++s)
-      if (const auto found =
-            locate_in_owned_cell(dofs, scene.sources[s].location))
-        {
-          LocatedSource source;
-          source.index = s;
-          source.dof_indices.resize(fe.n_dofs_per_cell());
-          found->first->get_dof_indices(source.dof_indices);
-          for (unsigned int i = 0; i < fe.n_dofs_per_cell(); ++i)
-            source.shape_values.push_back(fe.shape_value(i, found->second));
-          located_sources.push_back(source);
-        }
+    std::vector<Point<dim>> locations;
+    for (const auto &source : scene.sources)
+      locations.push_back(source.location);
+    source_points = std::make_unique<PointEvaluator<dim>>(dofs, locations);
     matrix_dt = -1;
   }
 
@@ -221,9 +211,9 @@ namespace hfpd
                                                    A);
         }
 
-    for (const auto &source : located_sources)
+    for (const auto &source : source_points->points_on_this_rank())
       {
-        const double q = source_volume(source.index, time, dt);
+        const double q = source_volume(source.point, time, dt);
         Vector<double> local(n);
         for (unsigned int i = 0; i < n; ++i)
           local(i) = q * source.shape_values[i];
@@ -438,9 +428,9 @@ namespace hfpd
                 free_residual += r[i];
             }
         }
-    for (const auto &source : located_sources)
+    for (const auto &source : source_points->points_on_this_rank())
       {
-        const double q = source_volume(source.index, time, dt);
+        const double q = source_volume(source.point, time, dt);
         for (unsigned int i = 0; i < n; ++i)
           {
             const double share = q * source.shape_values[i];

@@ -6,7 +6,7 @@
 
 #include <hfpd/coupling/damage_permeability_coupling.h>
 #include <hfpd/flow/darcy_flow.h>
-#include <hfpd/output/point_evaluator.h>
+#include <hfpd/point_evaluator.h>
 
 #include "../tests.h"
 

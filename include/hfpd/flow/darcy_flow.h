@@ -25,6 +25,7 @@
 
 #include <hfpd/coupling/damage_permeability_coupling.h>
 #include <hfpd/parameters.h>
+#include <hfpd/point_evaluator.h>
 #include <hfpd/scene.h>
 
 #include <memory>
@@ -148,14 +149,8 @@ namespace hfpd
     FullMatrix<double>  mass, stiffness; // unit-coefficient element matrices
     std::vector<double> lumped_mass;     // row sums of mass
 
-    /// A point source on this rank: its cell's DoFs and shape values.
-    struct LocatedSource
-    {
-      unsigned int                         index;
-      std::vector<types::global_dof_index> dof_indices;
-      std::vector<double>                  shape_values;
-    };
-    std::vector<LocatedSource> located_sources;
+    /// Where the point sources act (their cells' DoFs and shape values).
+    std::unique_ptr<PointEvaluator<dim>> source_points;
   };
 } // namespace hfpd
 

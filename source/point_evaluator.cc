@@ -1,5 +1,5 @@
 #include <hfpd/errors.h>
-#include <hfpd/output/point_evaluator.h>
+#include <hfpd/point_evaluator.h>
 #include <hfpd/point_locator.h>
 
 #include <sstream>

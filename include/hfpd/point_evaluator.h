@@ -28,13 +28,22 @@ namespace hfpd
       return locations;
     }
 
-  private:
+    /// A point that this rank evaluates: its cell's DoFs and the shape
+    /// function values there (also what a point source needs).
     struct Located
     {
       unsigned int                         point;
       std::vector<types::global_dof_index> dof_indices;
       std::vector<double>                  shape_values;
     };
+
+    const std::vector<Located> &
+    points_on_this_rank() const
+    {
+      return located;
+    }
+
+  private:
     MPI_Comm                comm;
     std::vector<Point<dim>> locations;
     std::vector<Located>    located;
