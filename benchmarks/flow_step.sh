@@ -49,8 +49,17 @@ subsection Output
 end
 PRM
   for ranks in 1 2; do
+    # The machine is a shared VM: run three times and keep the fastest run.
+    best=""
+    for repeat in 1 2 3; do
+      mpirun -np $ranks $hfpd "$work/flow_$n.prm" > "$work/try_$repeat"
+      t=$(grep "flow step" "$work/try_$repeat" | awk -F'|' '{print $6}' | sed 's/s//; s/ //g')
+      if [ -z "$best" ] || python3 -c "import sys; sys.exit(0 if $t < $best else 1)"; then
+        best=$t
+        cp "$work/try_$repeat" "$work/log_${n}_$ranks"
+      fi
+    done
     log="$work/log_${n}_$ranks"
-    mpirun -np $ranks $hfpd "$work/flow_$n.prm" > "$log"
     # print_wall_time_statistics: | section | calls | min | min rank | avg | max | max rank |
     section() { grep "$1" "$log" | awk -F'|' '{print $6}' | sed 's/s//; s/ //g'; }
     wall=$(section "flow step")
@@ -65,7 +74,7 @@ PRM
 | ${n}^2 | $unknowns | $ranks | $wall | $assembly | $setup | $cg_time | $cg | $mem | $per |"
   done
 done
-out="Machine: $machine; $(date -u +%Y-%m-%d). Wall time of the first (and only) step: matrix assembly, ML AMG set-up, CG to 1e-10 relative, checks and fluid balance (the step total, the average over ranks of TimerOutput's 'flow step' section); peak memory is the resident set summed over the ranks (whole process: mesh, DoFs, matrix, AMG hierarchy, vectors).
+out="Machine: $machine; $(date -u +%Y-%m-%d). Wall time of the first (and only) step: matrix assembly, ML AMG set-up, CG to 1e-10 relative, checks and fluid balance (the step total, the average over ranks of TimerOutput's 'flow step' section, fastest of three runs); peak memory is the resident set summed over the ranks (whole process: mesh, DoFs, matrix, AMG hierarchy, vectors).
 
 $table"
 echo "$out"

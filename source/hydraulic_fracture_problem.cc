@@ -46,7 +46,10 @@ namespace hfpd
     , prm_handler(prm_handler)
     , comm(comm)
     , pcout(std::cout, Utilities::MPI::this_mpi_process(comm) == 0)
-    , timer(comm, pcout, TimerOutput::never, TimerOutput::wall_times)
+    // Each rank times itself (MPI_COMM_SELF); print_wall_time_statistics()
+    // gathers min/avg/max over the ranks at the end. A timer on the world
+    // communicator would print a warning whenever an input error unwinds.
+    , timer(pcout, TimerOutput::never, TimerOutput::wall_times)
     , scene(prm)
     , tria(comm)
     , flow(scene, prm, tria)

@@ -66,13 +66,13 @@ main(int argc, char **argv)
   catch (const hfpd::InputError &e)
     {
       if (root)
-        std::cerr << "hfpd: input error " << e.what() << std::endl;
+        std::cerr << "hfpd: input error: " << e.what() << std::endl;
       return 2;
     }
   catch (const hfpd::NumericalError &e)
     {
       if (root)
-        std::cerr << "hfpd: numerical error at " << e.what() << std::endl;
+        std::cerr << "hfpd: numerical error: " << e.what() << std::endl;
       return 3;
     }
   catch (const std::exception &e)
