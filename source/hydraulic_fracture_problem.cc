@@ -256,7 +256,8 @@ namespace hfpd
 
   // @sect4{A row of statistics.csv and probes.csv per step}
   //
-  // The fluid balance is cumulative: stored = int s (p - p_0) must equal
+  // The fluid balance is cumulative: stored = sum of int s (p^{n+1} - p^n)
+  // over the steps (int s (p - p_0) while s stays fixed) must equal
   // the volume injected (sources and flux sides) plus the inflow through
   // pressure sides. Its relative error is what the linear solver left.
   template <int dim>
@@ -269,7 +270,7 @@ namespace hfpd
   {
     injected += report.injected;
     boundary_inflow += report.boundary_inflow;
-    const double stored = flow.stored_volume(coupling) - initial_storage;
+    stored += report.stored_change;
     const double scale =
       std::max({std::abs(stored), std::abs(injected) + std::abs(boundary_inflow),
                 1e-300});
@@ -400,7 +401,6 @@ namespace hfpd
     const double end = prm.time.end_time;
     double       time = 0;
     unsigned int step = 0;
-    initial_storage   = flow.stored_volume(coupling);
     write_vtu(0.);
     record_samples(0.);
     const double tiny = 1e-9 * prm.time.time_step;

@@ -89,7 +89,7 @@ namespace hfpd
     CsvFile                                    statistics, probes, verification;
     std::unique_ptr<PointEvaluator<dim>>       probe_evaluator;
     std::vector<std::unique_ptr<PointEvaluator<dim>>> line_evaluators;
-    double injected = 0, boundary_inflow = 0, initial_storage = 0;
+    double injected = 0, boundary_inflow = 0, stored = 0; // cumulative volumes
 
     // Verification against an exact solution (paper Ex. 2).
     struct VerificationTime
