@@ -10,9 +10,11 @@ hfpd=./build/hfpd
 work=$(mktemp -d)
 machine="$(lscpu | sed -n 's/^Model name: *//p' | head -1), $(nproc) cores, $(free -g | awk '/Mem:/{print $2}') GiB"
 
-table="| mesh | unknowns | ranks | step wall time [s] | assembly [s] | AMG set-up [s] | CG [s] | CG iterations | peak memory [MiB] | memory per unknown [B] |
-|---|---|---|---|---|---|---|---|---|---|"
-for n in 250 500 1000; do
+table="| mesh | solver | unknowns | ranks | step wall time [s] | assembly [s] | AMG set-up [s] | CG [s] | CG iterations | peak memory [MiB] | memory per unknown [B] |
+|---|---|---|---|---|---|---|---|---|---|---|"
+for config in "250 cg amg" "500 cg amg" "1000 cg amg" "1000 cg amg low memory"; do
+  n=${config%% *}
+  solver=${config#* }
   dx=$(python3 -c "print(1/$n)")
   cat > "$work/flow_$n.prm" <<PRM
 subsection Scene
@@ -41,6 +43,9 @@ subsection Time
   set End time = 1
   set Time step = 1
   set Theta = 1
+end
+subsection Linear solver
+  set Type = $solver
 end
 subsection Output
   set Screen = quiet
@@ -71,7 +76,7 @@ PRM
     unknowns=$(( (n + 1) * (n + 1) ))
     per=$(python3 -c "print(round($mem*1048576/$unknowns))")
     table="$table
-| ${n}^2 | $unknowns | $ranks | $wall | $assembly | $setup | $cg_time | $cg | $mem | $per |"
+| ${n}^2 | $solver | $unknowns | $ranks | $wall | $assembly | $setup | $cg_time | $cg | $mem | $per |"
   done
 done
 out="Machine: $machine; $(date -u +%Y-%m-%d). Wall time of the first (and only) step: matrix assembly, ML AMG set-up, CG to 1e-10 relative, checks and fluid balance (the step total, the average over ranks of TimerOutput's 'flow step' section, fastest of three runs); peak memory is the resident set summed over the ranks (whole process: mesh, DoFs, matrix, AMG hierarchy, vectors).

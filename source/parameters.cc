@@ -374,10 +374,12 @@ namespace hfpd
     prm.enter_subsection("Linear solver");
     prm.declare_entry("Type",
                       "cg amg",
-                      Selection("cg amg|direct"),
-                      "'cg amg': Trilinos CG preconditioned by ML algebraic "
-                      "multigrid; 'direct': Trilinos Amesos (KLU) sparse "
-                      "direct solver, for small problems.");
+                      Selection("cg amg|cg amg low memory|direct"),
+                      "'cg amg': Trilinos CG preconditioned by ML smoothed-"
+                      "aggregation multigrid (fastest); 'cg amg low memory': "
+                      "unsmoothed aggregation with a W-cycle (about 15 % less "
+                      "memory, more CG iterations); 'direct': Trilinos "
+                      "Amesos (KLU) sparse direct solver, for small problems.");
     prm.declare_entry("Relative tolerance",
                       "1e-10",
                       Double(1e-16, 1),

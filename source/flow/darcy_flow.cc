@@ -12,6 +12,8 @@
 #include <hfpd/flow/q1_element_matrices.h>
 
 #include <cmath>
+#include <Teuchos_ParameterList.hpp>
+#include <Epetra_MultiVector.h>
 #include <optional>
 #include <sstream>
 
@@ -264,7 +266,20 @@ namespace hfpd
             data.smoother_sweeps       = 2;
             data.aggregation_threshold = 0.02;
             const auto scope = section(timer, "flow: preconditioner set-up");
-            amg->initialize(system_matrix, data);
+            Teuchos::ParameterList              ml_list;
+            std::unique_ptr<Epetra_MultiVector> modes;
+            data.set_parameters(ml_list, modes, system_matrix);
+            if (prm.linear_solver.type == "cg amg low memory")
+              {
+                // Plain (unsmoothed) aggregation keeps the prolongators at
+                // one entry per row and the coarse operators sparse; a
+                // W-cycle makes up part of the weaker coarse correction.
+                // Measured at 1M unknowns: 15 % less peak memory, 3x the CG
+                // iterations, about 20 % more time (doc/benchmarks.md).
+                ml_list.set("aggregation: damping factor", 0.);
+                ml_list.set("prec type", "MGW");
+              }
+            amg->initialize(system_matrix, ml_list);
           }
         const auto scope = section(timer, "flow: CG");
         SolverCG<TrilinosWrappers::MPI::Vector> cg(control);
