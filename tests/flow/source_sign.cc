@@ -1,7 +1,7 @@
 // Sign convention of the flow step: a positive injection rate raises the
 // pressure, and with impermeable sides the stored fluid int s p equals the
 // injected volume. Also checks that a pressure side lets the fluid out, with
-// the consistent and the lumped storage matrix.
+// the consistent and the lumped storage matrix, and with each linear solver.
 #include <deal.II/distributed/tria.h>
 
 #include <hfpd/coupling/damage_permeability_coupling.h>
@@ -13,7 +13,10 @@
 using namespace dealii;
 
 void
-check(std::ofstream &log, const std::string &right_side, const std::string &storage)
+check(std::ofstream     &log,
+      const std::string &right_side,
+      const std::string &storage,
+      const std::string &solver = "cg amg")
 {
   const hfpd::Parameters prm = parameters_from(
     "subsection Geometry\n set Upper right corner = 1, 1\n"
@@ -23,7 +26,8 @@ check(std::ofstream &log, const std::string &right_side, const std::string &stor
     "subsection Injection\n set Points = 0.5, 0.5\n set Rates = 1e-3\nend\n"
     "subsection Flow boundary conditions\n subsection Right\n" +
     right_side + "\n end\nend\n"
-    "subsection Time\n set Theta = 1\n set Storage matrix = " + storage + "\nend\n");
+    "subsection Time\n set Theta = 1\n set Storage matrix = " + storage +
+    "\nend\nsubsection Linear solver\n set Type = " + solver + "\nend\n");
   hfpd::Scene<2>                          scene(prm);
   parallel::distributed::Triangulation<2> tria(MPI_COMM_WORLD);
   scene.create_mesh(tria);
@@ -41,7 +45,8 @@ check(std::ofstream &log, const std::string &right_side, const std::string &stor
       inflow += r.boundary_inflow;
     }
   const auto p = at.evaluate(flow.pressure());
-  log << "right side '" << right_side << "', " << storage << " storage" << std::endl
+  log << "right side '" << right_side << "', " << storage << " storage, "
+      << solver << std::endl
       << "  p(source) > 0: " << (p[0] > 0 ? "yes" : "NO")
       << ", p(source) > p(corner) >= 0: "
       << (p[0] > p[1] && p[1] >= -1e-9 * p[0] ? "yes" : "NO") << std::endl
@@ -59,4 +64,6 @@ main(int argc, char **argv)
   check(log, "set Type = flux", "consistent");
   check(log, "set Type = pressure", "consistent");
   check(log, "set Type = pressure", "lumped");
+  check(log, "set Type = pressure", "consistent", "cg amg low memory");
+  check(log, "set Type = pressure", "consistent", "direct");
 }
