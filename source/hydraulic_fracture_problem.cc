@@ -276,11 +276,14 @@ namespace hfpd
                 1e-300});
     const double error = (stored - injected - boundary_inflow) / scale;
     const auto  &p     = flow.pressure();
+    // Owned and ghost entries: the ghosts are other ranks' owned values, so
+    // the global extremes are the same.
     double local_min = 1e300, local_max = -1e300;
-    for (const auto i : flow.dof_handler().locally_owned_dofs())
+    const auto &local = p.trilinos_vector();
+    for (int k = 0; k < local.MyLength(); ++k)
       {
-        local_min = std::min(local_min, p[i]);
-        local_max = std::max(local_max, p[i]);
+        local_min = std::min(local_min, local[0][k]);
+        local_max = std::max(local_max, local[0][k]);
       }
     statistics.row({double(step),
                     time,

@@ -167,6 +167,15 @@ namespace hfpd
         flow_sides[s].prescribed_pressure = (side.type == "pressure");
         flow_sides[s].value =
           make_function<dim>(side.expression, entry, variables(dim));
+        try
+          {
+            flow_sides[s].is_zero =
+              Utilities::string_to_double(side.expression) == 0.;
+          }
+        catch (...)
+          {
+            flow_sides[s].is_zero = false; // an expression, not a number
+          }
       }
 
     const auto points = split(prm.injection.points, ';');

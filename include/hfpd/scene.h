@@ -50,6 +50,9 @@ namespace hfpd
     {
       bool                                   prescribed_pressure = false;
       std::shared_ptr<FunctionParser<dim>>   value; // of x, (y, z,) t
+      /// The value is the constant 0 (an impermeable flux side, the
+      /// default): the assembly skips such faces.
+      bool                                   is_zero = false;
     };
 
     struct Source

@@ -75,6 +75,23 @@ namespace hfpd
       solution = initial;
     }
 
+    // Where each owned cell's DoFs sit in the ghosted vectors' local
+    // storage: the time loop reads p^n and p^{n+1} through these indices
+    // instead of a global-to-local lookup per access.
+    cell_local_indices.clear();
+    {
+      const auto &map = solution.trilinos_vector().Map();
+      std::vector<types::global_dof_index> cell_dofs(fe.n_dofs_per_cell());
+      for (const auto &cell : dofs.active_cell_iterators())
+        if (cell->is_locally_owned())
+          {
+            cell->get_dof_indices(cell_dofs);
+            for (const auto dof : cell_dofs)
+              cell_local_indices.push_back(
+                map.LID(static_cast<TrilinosWrappers::types::int_type>(dof)));
+          }
+    }
+
     for (const auto &cell : dofs.active_cell_iterators())
       if (cell->is_locally_owned())
         {
@@ -128,7 +145,8 @@ namespace hfpd
     const double theta = prm.time.theta;
     for (const auto &face : cell->face_iterators())
       if (face->at_boundary() &&
-          !scene.flow_sides[face->boundary_id()].prescribed_pressure)
+          !scene.flow_sides[face->boundary_id()].prescribed_pressure &&
+          !scene.flow_sides[face->boundary_id()].is_zero)
         {
           auto &g = *scene.flow_sides[face->boundary_id()].value;
           face_values.reinit(cell, face);
@@ -183,6 +201,8 @@ namespace hfpd
     Vector<double>        local_rhs(n), local_old(n);
     std::vector<types::global_dof_index> dof_indices(n);
 
+    const double *p_old_local = old_solution.trilinos_vector()[0];
+    const int    *lid         = cell_local_indices.data();
     for (const auto &cell : dofs.active_cell_iterators())
       if (cell->is_locally_owned())
         {
@@ -197,7 +217,8 @@ namespace hfpd
               }
           cell->get_dof_indices(dof_indices);
           for (unsigned int i = 0; i < n; ++i)
-            local_old(i) = old_solution[dof_indices[i]];
+            local_old(i) = p_old_local[lid[i]];
+          lid += n;
           B.vmult(local_rhs, local_old);
 
           // Inflow through flux sides, theta-weighted in time.
@@ -282,7 +303,7 @@ namespace hfpd
             amg->initialize(system_matrix, ml_list);
           }
         const auto scope = section(timer, "flow: CG");
-        SolverCG<TrilinosWrappers::MPI::Vector> cg(control);
+        TrilinosWrappers::SolverCG cg(control);
         cg.solve(system_matrix, x, system_rhs, *amg);
         iterations = control.last_step();
       }
@@ -410,6 +431,9 @@ namespace hfpd
            free_residual = 0;
     std::vector<double> r(n), p_new(n), p_old(n);
     Vector<double>      f(n);
+    const double       *p_new_local = solution.trilinos_vector()[0];
+    const double       *p_old_local = old_solution.trilinos_vector()[0];
+    const int          *lid         = cell_local_indices.data();
     for (const auto &cell : dofs.active_cell_iterators())
       if (cell->is_locally_owned())
         {
@@ -421,9 +445,10 @@ namespace hfpd
           add_boundary_inflow(cell, time, dt, face_values, f);
           for (unsigned int j = 0; j < n; ++j)
             {
-              p_new[j] = solution[dof_indices[j]];
-              p_old[j] = old_solution[dof_indices[j]];
+              p_new[j] = p_new_local[lid[j]];
+              p_old[j] = p_old_local[lid[j]];
             }
+          lid += n;
           for (unsigned int i = 0; i < n; ++i)
             {
               for (unsigned int j = 0; j < n; ++j)

@@ -148,6 +148,7 @@ namespace hfpd
 
     FullMatrix<double>  mass, stiffness; // unit-coefficient element matrices
     std::vector<double> lumped_mass;     // row sums of mass
+    std::vector<int>    cell_local_indices; // n_dofs_per_cell per owned cell
 
     /// Where the point sources act (their cells' DoFs and shape values).
     std::unique_ptr<PointEvaluator<dim>> source_points;
