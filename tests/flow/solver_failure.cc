@@ -1,11 +1,7 @@
 // Numerical trouble is reported, never continued: a CG that cannot reach
 // its tolerance in the allowed iterations stops the step with a message
 // that says which solver failed, when, and what to change.
-#include <deal.II/distributed/tria.h>
-
-#include <hfpd/coupling/damage_permeability_coupling.h>
-#include <hfpd/flow/darcy_flow.h>
-
+#include "../flow_setup.h"
 #include "../tests.h"
 
 using namespace dealii;
@@ -21,16 +17,10 @@ main(int argc, char **argv)
     "  set Type = pressure\n  set Value = 1e6\n end\nend\n"
     "subsection Linear solver\n set Maximum iterations = 1\n"
     " set Relative tolerance = 1e-14\nend\n");
-  hfpd::Scene<2>                          scene(prm);
-  parallel::distributed::Triangulation<2> tria(MPI_COMM_WORLD);
-  scene.create_mesh(tria);
-  hfpd::DarcyFlow<2> flow(scene, prm, tria);
-  flow.setup();
-  hfpd::DamagePermeabilityCoupling<2> coupling(prm);
-  coupling.update(flow.dof_handler(), nullptr);
+  FlowSetup setup(prm);
   try
     {
-      flow.advance(0., 0.01, coupling, true);
+      setup.flow.advance(0., 0.01, setup.coupling, true);
       log << "no error: WRONG" << std::endl;
     }
   catch (const hfpd::NumericalError &e)

@@ -2,12 +2,9 @@
 // pressure, and with impermeable sides the stored fluid int s p equals the
 // injected volume. Also checks that a pressure side lets the fluid out, with
 // the consistent and the lumped storage matrix, and with each linear solver.
-#include <deal.II/distributed/tria.h>
-
-#include <hfpd/coupling/damage_permeability_coupling.h>
-#include <hfpd/flow/darcy_flow.h>
 #include <hfpd/point_evaluator.h>
 
+#include "../flow_setup.h"
 #include "../tests.h"
 
 using namespace dealii;
@@ -28,19 +25,15 @@ check(std::ofstream     &log,
     right_side + "\n end\nend\n"
     "subsection Time\n set Theta = 1\n set Storage matrix = " + storage +
     "\nend\nsubsection Linear solver\n set Type = " + solver + "\nend\n");
-  hfpd::Scene<2>                          scene(prm);
-  parallel::distributed::Triangulation<2> tria(MPI_COMM_WORLD);
-  scene.create_mesh(tria);
-  hfpd::DarcyFlow<2> flow(scene, prm, tria);
-  flow.setup();
-  hfpd::DamagePermeabilityCoupling<2> coupling(prm);
-  coupling.update(flow.dof_handler(), nullptr);
+  FlowSetup  setup(prm);
+  const auto &flow     = setup.flow;
+  const auto &coupling = setup.coupling;
   hfpd::PointEvaluator<2> at(flow.dof_handler(),
                              {Point<2>(0.5, 0.5), Point<2>(0.05, 0.05)});
   double injected = 0, inflow = 0;
   for (unsigned int step = 0; step < 5; ++step)
     {
-      const auto r = flow.advance(step * 0.01, 0.01, coupling, step == 0);
+      const auto r = setup.flow.advance(step * 0.01, 0.01, coupling, step == 0);
       injected += r.injected;
       inflow += r.boundary_inflow;
     }
