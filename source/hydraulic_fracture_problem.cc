@@ -17,14 +17,13 @@
 #include <hfpd/hydraulic_fracture_problem.h>
 #include <hfpd/verification/single_crack_diffusion.h>
 
-#include <sys/resource.h>
-
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
 #include <sstream>
+#include <sys/resource.h>
 
 namespace hfpd
 {
@@ -126,8 +125,9 @@ namespace hfpd
                        "cracks' is empty).");
     const LineSegment &crack = scene.initial_cracks.front();
     crack_length             = crack.length();
-    const double D = coupling.fracture_permeability(scene.dx) /
-                     (prm.material.fluid_viscosity * coupling.fracture_storage());
+    const double D =
+      coupling.fracture_permeability(scene.dx) /
+      (prm.material.fluid_viscosity * coupling.fracture_storage());
     for (const double T_d : prm.verification.dimensionless_times)
       {
         const double t = T_d * crack_length * crack_length / D;
@@ -135,9 +135,9 @@ namespace hfpd
           {
             std::ostringstream s;
             s << "entry 'Verification/Dimensionless times T_d': T_d = " << T_d
-              << " is t = " << t << " s (D = " << D << " m^2/s, L = "
-              << crack_length << " m), after 'Time/End time' = "
-              << prm.time.end_time << " s.";
+              << " is t = " << t << " s (D = " << D
+              << " m^2/s, L = " << crack_length
+              << " m), after 'Time/End time' = " << prm.time.end_time << " s.";
             throw InputError(s.str());
           }
         verification_times.push_back({T_d, t});
@@ -216,8 +216,8 @@ namespace hfpd
     for (const auto &cell : tria.active_cell_iterators())
       if (cell->is_locally_owned())
         {
-          const auto &p = coupling[cell->active_cell_index()];
-          const auto  i = cell->active_cell_index();
+          const auto &p   = coupling[cell->active_cell_index()];
+          const auto  i   = cell->active_cell_index();
           zone[i]         = static_cast<float>(p.zone);
           permeability[i] = p.permeability;
           damage[i]       = p.damage;
@@ -241,9 +241,8 @@ namespace hfpd
       {
         Particles::DataOut<dim> particles_out;
         particles_out.build_patches(solid->particles(), {"damage"});
-        const std::string node_name =
-          particles_out.write_vtu_with_pvtu_record(
-            output_dir + "/", "pd_nodes", vtu_counter, comm, 4);
+        const std::string node_name = particles_out.write_vtu_with_pvtu_record(
+          output_dir + "/", "pd_nodes", vtu_counter, comm, 4);
         node_records.emplace_back(time, node_name);
         if (Utilities::MPI::this_mpi_process(comm) == 0)
           {
@@ -272,13 +271,14 @@ namespace hfpd
     boundary_inflow += report.boundary_inflow;
     stored += report.stored_change;
     const double scale =
-      std::max({std::abs(stored), std::abs(injected) + std::abs(boundary_inflow),
+      std::max({std::abs(stored),
+                std::abs(injected) + std::abs(boundary_inflow),
                 1e-300});
     const double error = (stored - injected - boundary_inflow) / scale;
     const auto  &p     = flow.pressure();
     // Owned and ghost entries: the ghosts are other ranks' owned values, so
     // the global extremes are the same.
-    double local_min = 1e300, local_max = -1e300;
+    double      local_min = 1e300, local_max = -1e300;
     const auto &local = p.trilinos_vector();
     for (int k = 0; k < local.MyLength(); ++k)
       {
@@ -314,7 +314,7 @@ namespace hfpd
       if (is_now(prm.output.sample_times[k]))
         for (unsigned int l = 0; l < line_evaluators.size(); ++l)
           {
-            CsvFile file;
+            CsvFile     file;
             std::string header;
             for (unsigned int d = 0; d < dim; ++d)
               header += std::string(1, "xyz"[d]) + ",";
@@ -338,11 +338,11 @@ namespace hfpd
     for (auto &v : verification_times)
       if (is_now(v.time))
         {
-          const auto  &points = verification_evaluator->points();
-          const auto   values = verification_evaluator->evaluate(flow.pressure());
-          const auto  &crack  = scene.initial_cracks.front();
-          const double P0     = prm.verification.reference_pressure;
-          v.max_error         = 0;
+          const auto &points = verification_evaluator->points();
+          const auto values = verification_evaluator->evaluate(flow.pressure());
+          const auto  &crack = scene.initial_cracks.front();
+          const double P0    = prm.verification.reference_pressure;
+          v.max_error        = 0;
           for (unsigned int i = 0; i < points.size(); ++i)
             {
               const Point<2> p2(points[i][0], points[i][1]);
@@ -368,8 +368,9 @@ namespace hfpd
     if (verification_times.empty())
       return;
     pcout << "Verification: single crack diffusion (paper Ex. 2), P/P0 at "
-          << prm.verification.n_points << " points along the crack, dx = "
-          << scene.dx << " m, theta = " << prm.time.theta << std::endl;
+          << prm.verification.n_points
+          << " points along the crack, dx = " << scene.dx
+          << " m, theta = " << prm.time.theta << std::endl;
     double worst = 0;
     for (const auto &v : verification_times)
       {
@@ -379,8 +380,8 @@ namespace hfpd
         worst = std::max(worst, v.max_error);
       }
     pcout << "  worst = " << std::fixed << std::setprecision(4) << worst
-          << " (target <= " << prm.verification.tolerance << "): "
-          << (worst <= prm.verification.tolerance ? "met" : "NOT met")
+          << " (target <= " << prm.verification.tolerance
+          << "): " << (worst <= prm.verification.tolerance ? "met" : "NOT met")
           << std::endl;
     pcout.get_stream().unsetf(std::ios_base::floatfield);
   }
@@ -401,7 +402,7 @@ namespace hfpd
       stops.push_back(v.time);
     std::sort(stops.begin(), stops.end());
 
-    const double end = prm.time.end_time;
+    const double end  = prm.time.end_time;
     double       time = 0;
     unsigned int step = 0;
     write_vtu(0.);
@@ -410,8 +411,9 @@ namespace hfpd
     while (time < end - tiny)
       {
         const double next_stop =
-          *std::find_if(stops.begin(), stops.end(),
-                        [&](const double s) { return s > time + tiny; });
+          *std::find_if(stops.begin(), stops.end(), [&](const double s) {
+            return s > time + tiny;
+          });
         double dt = std::min(prm.time.time_step, next_stop - time);
         // Avoid a sliver of a step just before a stop.
         if (next_stop - (time + dt) < 1e-3 * prm.time.time_step)
@@ -431,7 +433,8 @@ namespace hfpd
             }
         }
         properties_changed = false;
-        time = (std::abs(time + dt - next_stop) <= tiny) ? next_stop : time + dt;
+        time =
+          (std::abs(time + dt - next_stop) <= tiny) ? next_stop : time + dt;
         ++step;
         record_step(step, time, dt, report);
         record_samples(time);
@@ -440,9 +443,9 @@ namespace hfpd
           {
             write_vtu(time);
             if (!is_quiet())
-              pcout << "step " << std::setw(6) << step << "  t = "
-                    << std::scientific << std::setprecision(4) << time
-                    << " s  " << std::fixed << std::setprecision(1)
+              pcout << "step " << std::setw(6) << step
+                    << "  t = " << std::scientific << std::setprecision(4)
+                    << time << " s  " << std::fixed << std::setprecision(1)
                     << std::setw(5) << (end > 0 ? 100. * time / end : 100.)
                     << " %  CG " << report.linear_iterations << std::endl;
             pcout.get_stream().unsetf(std::ios_base::floatfield);
@@ -480,8 +483,8 @@ namespace hfpd
         pcout.get_stream().unsetf(std::ios_base::floatfield);
       }
     if (!is_quiet())
-      pcout << "Wall time: " << std::setprecision(3) << wall.wall_time()
-            << " s" << std::endl;
+      pcout << "Wall time: " << std::setprecision(3) << wall.wall_time() << " s"
+            << std::endl;
   }
 
   template class HydraulicFractureProblem<2>;

@@ -29,8 +29,8 @@ main(int argc, char **argv)
 {
   using namespace dealii;
   Utilities::MPI::MPI_InitFinalize mpi(argc, argv);
-  const MPI_Comm comm = MPI_COMM_WORLD;
-  const bool     root = Utilities::MPI::this_mpi_process(comm) == 0;
+  const MPI_Comm                   comm = MPI_COMM_WORLD;
+  const bool root = Utilities::MPI::this_mpi_process(comm) == 0;
 
   if (argc != 2)
     {

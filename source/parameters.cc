@@ -1,11 +1,10 @@
-#include <hfpd/parameters.h>
-
 #include <deal.II/base/exceptions.h>
 #include <deal.II/base/utilities.h>
 
+#include <hfpd/parameters.h>
+
 #include <boost/property_tree/json_parser.hpp>
 #include <boost/property_tree/ptree.hpp>
-
 #include <sstream>
 
 namespace hfpd
@@ -570,7 +569,8 @@ namespace hfpd
       for (std::size_t i = 0; i < s.size(); ++i)
         if (s[i] == '_' && i + 2 < s.size())
           {
-            out += static_cast<char>(std::stoi(s.substr(i + 1, 2), nullptr, 16));
+            out +=
+              static_cast<char>(std::stoi(s.substr(i + 1, 2), nullptr, 16));
             i += 2;
           }
         else
@@ -624,7 +624,9 @@ namespace hfpd
     declare(prm);
     try
       {
-        prm.parse_input(filename, "", /*skip_undefined=*/false,
+        prm.parse_input(filename,
+                        "",
+                        /*skip_undefined=*/false,
                         /*assert_mandatory_entries_are_found=*/false);
       }
     catch (const dealii::ExceptionBase &e)
@@ -647,8 +649,7 @@ namespace hfpd
       }
     catch (const dealii::ExceptionBase &e)
       {
-        throw InputError("in parameter file '" + name + "':\n" +
-                         message_of(e));
+        throw InputError("in parameter file '" + name + "':\n" + message_of(e));
       }
     parse(prm);
   }

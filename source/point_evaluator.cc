@@ -12,8 +12,8 @@ namespace hfpd
     : comm(dofs.get_communicator())
     , locations(points)
   {
-    const auto        &fe = dofs.get_fe();
-    std::vector<int>   found(points.size(), 0);
+    const auto      &fe = dofs.get_fe();
+    std::vector<int> found(points.size(), 0);
     for (unsigned int k = 0; k < points.size(); ++k)
       if (const auto hit = locate_in_owned_cell(dofs, points[k]))
         {
@@ -27,7 +27,8 @@ namespace hfpd
           found[k] = 1;
         }
     std::vector<int> total = found;
-    MPI_Allreduce(MPI_IN_PLACE, total.data(), total.size(), MPI_INT, MPI_SUM, comm);
+    MPI_Allreduce(
+      MPI_IN_PLACE, total.data(), total.size(), MPI_INT, MPI_SUM, comm);
     for (unsigned int k = 0; k < points.size(); ++k)
       if (total[k] != 1)
         {
@@ -47,7 +48,8 @@ namespace hfpd
     for (const auto &l : located)
       for (unsigned int i = 0; i < l.dof_indices.size(); ++i)
         values[l.point] += l.shape_values[i] * ghosted_field[l.dof_indices[i]];
-    MPI_Allreduce(MPI_IN_PLACE, values.data(), values.size(), MPI_DOUBLE, MPI_SUM, comm);
+    MPI_Allreduce(
+      MPI_IN_PLACE, values.data(), values.size(), MPI_DOUBLE, MPI_SUM, comm);
     return values;
   }
 

@@ -16,8 +16,10 @@ namespace hfpd
       candidates;
     try
       {
-        candidates =
-          GridTools::find_all_active_cells_around_point(mapping, dofs, p, 1e-10);
+        candidates = GridTools::find_all_active_cells_around_point(mapping,
+                                                                   dofs,
+                                                                   p,
+                                                                   1e-10);
       }
     catch (...)
       {

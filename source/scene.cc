@@ -46,7 +46,7 @@ namespace hfpd
       try
         {
           f->initialize(vars, expression, {{"pi", numbers::PI}}, true);
-          Point<dim> p;
+          Point<dim>   p;
           const double v = f->value(p);
           (void)v;
         }
@@ -67,9 +67,9 @@ namespace hfpd
     const auto coordinates = split(text, ',');
     if (coordinates.size() != dim)
       throw InputError("entry '" + entry + "': '" + text + "' has " +
-                       std::to_string(coordinates.size()) +
-                       " coordinates; a " + std::to_string(dim) +
-                       "D scene needs " + std::to_string(dim) + ".");
+                       std::to_string(coordinates.size()) + " coordinates; a " +
+                       std::to_string(dim) + "D scene needs " +
+                       std::to_string(dim) + ".");
     Point<dim> p;
     for (unsigned int d = 0; d < dim; ++d)
       try
@@ -88,9 +88,10 @@ namespace hfpd
   Scene<dim>::Scene(const Parameters &prm)
   {
     const auto &g = prm.geometry;
-    lower_left    = parse_point<dim>(g.lower_left, "Geometry/Lower left corner");
-    upper_right = parse_point<dim>(g.upper_right, "Geometry/Upper right corner");
-    dx          = g.grid_spacing;
+    lower_left = parse_point<dim>(g.lower_left, "Geometry/Lower left corner");
+    upper_right =
+      parse_point<dim>(g.upper_right, "Geometry/Upper right corner");
+    dx               = g.grid_spacing;
     const char *axis = "xyz";
     for (unsigned int d = 0; d < dim; ++d)
       {
@@ -103,12 +104,12 @@ namespace hfpd
         const double cells = length / dx;
         n_cells[d]         = static_cast<unsigned int>(std::round(cells));
         if (n_cells[d] == 0 || std::abs(cells - n_cells[d]) > 1e-8 * cells)
-          throw InputError("entry 'Geometry/Grid spacing dx' = " +
-                           to_string(dx) + " does not divide the " +
-                           std::string(1, axis[d]) + " side of length " +
-                           to_string(length) + " (" + to_string(cells) +
-                           " cells); the side length over dx must be an "
-                           "integer.");
+          throw InputError(
+            "entry 'Geometry/Grid spacing dx' = " + to_string(dx) +
+            " does not divide the " + std::string(1, axis[d]) +
+            " side of length " + to_string(length) + " (" + to_string(cells) +
+            " cells); the side length over dx must be an "
+            "integer.");
       }
 
     horizon = prm.peridynamics.horizon_ratio * dx;
@@ -119,8 +120,8 @@ namespace hfpd
 
     if (!(prm.fracture.c1 < prm.fracture.c2))
       throw InputError("entries 'Fracture flow/Damage threshold c1' = " +
-                       to_string(prm.fracture.c1) + " and 'c2' = " +
-                       to_string(prm.fracture.c2) +
+                       to_string(prm.fracture.c1) +
+                       " and 'c2' = " + to_string(prm.fracture.c2) +
                        ": c1 must be smaller than c2.");
 
     const auto parse_cracks = [&](const std::string &text,
@@ -146,8 +147,8 @@ namespace hfpd
               if (dim == 3)
                 p[dim - 1] = lower_left[dim - 1];
               if (!contains(p))
-                throw InputError("entry '" + entry + "': segment '" +
-                                 segment + "' leaves the domain.");
+                throw InputError("entry '" + entry + "': segment '" + segment +
+                                 "' leaves the domain.");
             }
           cracks.push_back(s);
         }
@@ -160,7 +161,7 @@ namespace hfpd
 
     for (unsigned int s = 0; s < 2 * dim; ++s)
       {
-        const auto &side = prm.flow_boundary.sides[s];
+        const auto       &side  = prm.flow_boundary.sides[s];
         const std::string entry = std::string("Flow boundary conditions/") +
                                   FlowBoundaryParameters::side_names[s] +
                                   "/Value";
@@ -225,8 +226,8 @@ namespace hfpd
           throw InputError("entry 'Output/Sample lines': '" + text +
                            "' is not 'x1, y1 : x2, y2 : n'.");
         SampleLine line;
-        line.start = parse_point<dim>(parts[0], "Output/Sample lines");
-        line.end   = parse_point<dim>(parts[1], "Output/Sample lines");
+        line.start  = parse_point<dim>(parts[0], "Output/Sample lines");
+        line.end    = parse_point<dim>(parts[1], "Output/Sample lines");
         const int n = Utilities::string_to_int(parts[2]);
         if (n < 2)
           throw InputError("entry 'Output/Sample lines': '" + text +
@@ -271,10 +272,9 @@ namespace hfpd
 
   template <int dim>
   void
-  Scene<dim>::create_mesh(
-    parallel::distributed::Triangulation<dim> &tria) const
+  Scene<dim>::create_mesh(parallel::distributed::Triangulation<dim> &tria) const
   {
-    unsigned int refinements = 0;
+    unsigned int              refinements = 0;
     std::vector<unsigned int> coarse(n_cells.begin(), n_cells.end());
     // Keep at least two coarse cells per direction where possible, so that
     // p4est has trees to distribute.
@@ -296,6 +296,8 @@ namespace hfpd
 
   template class Scene<2>;
   template class Scene<3>;
-  template Point<2> parse_point<2>(const std::string &, const std::string &);
-  template Point<3> parse_point<3>(const std::string &, const std::string &);
+  template Point<2>
+  parse_point<2>(const std::string &, const std::string &);
+  template Point<3>
+  parse_point<3>(const std::string &, const std::string &);
 } // namespace hfpd

@@ -13,9 +13,9 @@
 #include <hfpd/coupling/damage_permeability_coupling.h>
 #include <hfpd/flow/darcy_flow.h>
 #include <hfpd/output/csv_file.h>
-#include <hfpd/point_evaluator.h>
 #include <hfpd/parameters.h>
 #include <hfpd/peridynamics/peridynamic_solid.h>
+#include <hfpd/point_evaluator.h>
 #include <hfpd/scene.h>
 
 #include <memory>
@@ -55,9 +55,9 @@ namespace hfpd
     void
     write_vtu(const double time);
     void
-    record_step(const unsigned int step,
-                const double       time,
-                const double       dt,
+    record_step(const unsigned int                         step,
+                const double                               time,
+                const double                               dt,
                 const typename DarcyFlow<dim>::StepReport &report);
     void
     record_samples(const double time);
@@ -69,25 +69,25 @@ namespace hfpd
       return prm.output.screen == "quiet";
     }
 
-    const Parameters                          &prm;
-    const ParameterHandler                    &prm_handler;
-    MPI_Comm                                   comm;
-    ConditionalOStream                         pcout;
-    TimerOutput                                timer;
-    Scene<dim>                                 scene;
-    parallel::distributed::Triangulation<dim>  tria;
-    DarcyFlow<dim>                             flow;
-    DamagePermeabilityCoupling<dim>            coupling;
-    std::unique_ptr<PeridynamicSolid<dim>>     solid;
-    TrilinosWrappers::MPI::Vector              node_damage; // ghosted
-    bool                                       properties_changed = true;
+    const Parameters                         &prm;
+    const ParameterHandler                   &prm_handler;
+    MPI_Comm                                  comm;
+    ConditionalOStream                        pcout;
+    TimerOutput                               timer;
+    Scene<dim>                                scene;
+    parallel::distributed::Triangulation<dim> tria;
+    DarcyFlow<dim>                            flow;
+    DamagePermeabilityCoupling<dim>           coupling;
+    std::unique_ptr<PeridynamicSolid<dim>>    solid;
+    TrilinosWrappers::MPI::Vector             node_damage; // ghosted
+    bool                                      properties_changed = true;
 
     // Output.
-    std::string                                output_dir;
+    std::string                                 output_dir;
     std::vector<std::pair<double, std::string>> solution_records, node_records;
-    unsigned int                               vtu_counter = 0;
-    CsvFile                                    statistics, probes, verification;
-    std::unique_ptr<PointEvaluator<dim>>       probe_evaluator;
+    unsigned int                                vtu_counter = 0;
+    CsvFile                              statistics, probes, verification;
+    std::unique_ptr<PointEvaluator<dim>> probe_evaluator;
     std::vector<std::unique_ptr<PointEvaluator<dim>>> line_evaluators;
     double injected = 0, boundary_inflow = 0, stored = 0; // cumulative volumes
 

@@ -30,10 +30,10 @@ namespace hfpd
     int
     side(const Point<2> &x) const
     {
-      const double cross = (b[0] - a[0]) * (x[1] - a[1]) -
-                           (b[1] - a[1]) * (x[0] - a[0]);
-      const double scale = length() * (std::abs(x[0] - a[0]) +
-                                       std::abs(x[1] - a[1]) + length());
+      const double cross =
+        (b[0] - a[0]) * (x[1] - a[1]) - (b[1] - a[1]) * (x[0] - a[0]);
+      const double scale =
+        length() * (std::abs(x[0] - a[0]) + std::abs(x[1] - a[1]) + length());
       return (cross >= -1e-12 * scale) ? +1 : -1;
     }
 
@@ -44,10 +44,10 @@ namespace hfpd
     {
       if (side(p) == side(q))
         return false;
-      const auto orient = [](const Point<2> &o, const Point<2> &u,
-                             const Point<2> &v) {
-        return (u[0] - o[0]) * (v[1] - o[1]) - (u[1] - o[1]) * (v[0] - o[0]);
-      };
+      const auto orient =
+        [](const Point<2> &o, const Point<2> &u, const Point<2> &v) {
+          return (u[0] - o[0]) * (v[1] - o[1]) - (u[1] - o[1]) * (v[0] - o[0]);
+        };
       const double oa    = orient(p, q, a);
       const double ob    = orient(p, q, b);
       const double scale = 1e-12 * p.distance(q) * (length() + p.distance(q));
@@ -59,8 +59,8 @@ namespace hfpd
     distance(const Point<2> &x) const
     {
       const dealii::Tensor<1, 2> d = b - a;
-      double t = ((x - a) * d) / d.norm_square();
-      t        = std::max(0.0, std::min(1.0, t));
+      double                     t = ((x - a) * d) / d.norm_square();
+      t                            = std::max(0.0, std::min(1.0, t));
       return (a + t * d).distance(x);
     }
   };

@@ -24,8 +24,10 @@ namespace hfpd
   {
     std::string kind;
     std::string output_directory;
-    static void declare(ParameterHandler &prm);
-    void        parse(ParameterHandler &prm);
+    static void
+    declare(ParameterHandler &prm);
+    void
+    parse(ParameterHandler &prm);
   };
 
   struct GeometryParameters
@@ -33,23 +35,29 @@ namespace hfpd
     std::string lower_left;
     std::string upper_right;
     double      grid_spacing;
-    static void declare(ParameterHandler &prm);
-    void        parse(ParameterHandler &prm);
+    static void
+    declare(ParameterHandler &prm);
+    void
+    parse(ParameterHandler &prm);
   };
 
   struct CrackParameters
   {
     std::string initial_cracks;
     std::string natural_cracks;
-    static void declare(ParameterHandler &prm);
-    void        parse(ParameterHandler &prm);
+    static void
+    declare(ParameterHandler &prm);
+    void
+    parse(ParameterHandler &prm);
   };
 
   struct PeridynamicParameters
   {
     double horizon_ratio;
-    static void declare(ParameterHandler &prm);
-    void        parse(ParameterHandler &prm);
+    static void
+    declare(ParameterHandler &prm);
+    void
+    parse(ParameterHandler &prm);
   };
 
   /// Material properties, named as in the paper's tables.
@@ -64,8 +72,10 @@ namespace hfpd
     double      fluid_viscosity;
     std::string storage_model;
     double      storage_coefficient;
-    static void declare(ParameterHandler &prm);
-    void        parse(ParameterHandler &prm);
+    static void
+    declare(ParameterHandler &prm);
+    void
+    parse(ParameterHandler &prm);
   };
 
   struct FractureFlowParameters
@@ -74,8 +84,10 @@ namespace hfpd
     double      aperture;
     double      c1;
     double      c2;
-    static void declare(ParameterHandler &prm);
-    void        parse(ParameterHandler &prm);
+    static void
+    declare(ParameterHandler &prm);
+    void
+    parse(ParameterHandler &prm);
   };
 
   /// Flow condition on one side of the box.
@@ -90,16 +102,20 @@ namespace hfpd
     static constexpr std::array<const char *, 6> side_names = {
       {"Left", "Right", "Bottom", "Top", "Front", "Back"}};
     std::array<SideFlowCondition, 6> sides;
-    static void                      declare(ParameterHandler &prm);
-    void                             parse(ParameterHandler &prm);
+    static void
+    declare(ParameterHandler &prm);
+    void
+    parse(ParameterHandler &prm);
   };
 
   struct InjectionParameters
   {
     std::string points;
     std::string rates;
-    static void declare(ParameterHandler &prm);
-    void        parse(ParameterHandler &prm);
+    static void
+    declare(ParameterHandler &prm);
+    void
+    parse(ParameterHandler &prm);
   };
 
   struct TimeParameters
@@ -108,8 +124,10 @@ namespace hfpd
     double      time_step;
     double      theta;
     std::string storage_matrix;
-    static void declare(ParameterHandler &prm);
-    void        parse(ParameterHandler &prm);
+    static void
+    declare(ParameterHandler &prm);
+    void
+    parse(ParameterHandler &prm);
   };
 
   struct LinearSolverParameters
@@ -117,8 +135,10 @@ namespace hfpd
     std::string  type;
     double       relative_tolerance;
     unsigned int max_iterations;
-    static void  declare(ParameterHandler &prm);
-    void         parse(ParameterHandler &prm);
+    static void
+    declare(ParameterHandler &prm);
+    void
+    parse(ParameterHandler &prm);
   };
 
   struct OutputParameters
@@ -130,8 +150,10 @@ namespace hfpd
     std::string         probe_points;
     std::string         sample_lines;
     std::vector<double> sample_times;
-    static void         declare(ParameterHandler &prm);
-    void                parse(ParameterHandler &prm);
+    static void
+    declare(ParameterHandler &prm);
+    void
+    parse(ParameterHandler &prm);
   };
 
   struct VerificationParameters
@@ -141,8 +163,10 @@ namespace hfpd
     std::vector<double> dimensionless_times;
     unsigned int        n_points;
     double              tolerance;
-    static void         declare(ParameterHandler &prm);
-    void                parse(ParameterHandler &prm);
+    static void
+    declare(ParameterHandler &prm);
+    void
+    parse(ParameterHandler &prm);
   };
 
   struct Parameters
@@ -161,26 +185,31 @@ namespace hfpd
     OutputParameters       output;
     VerificationParameters verification;
 
-    static void declare(ParameterHandler &prm);
-    void        parse(ParameterHandler &prm);
+    static void
+    declare(ParameterHandler &prm);
+    void
+    parse(ParameterHandler &prm);
 
     /// Declare everything, read @p filename and parse it. Any unknown entry,
     /// malformed or out-of-range value throws InputError naming the file,
     /// the line, the entry, the value and the allowed pattern.
-    void read(ParameterHandler &prm, const std::string &filename);
+    void
+    read(ParameterHandler &prm, const std::string &filename);
     /// Print every declared entry with its documentation, default and
     /// allowed values, in .prm syntax (hfpd --print-parameters).
     static void
     print_documented(ParameterHandler &prm, std::ostream &out);
 
     /// The same from text (used by the tests).
-    void read_from_string(ParameterHandler  &prm,
-                          const std::string &text,
-                          const std::string &name = "input");
+    void
+    read_from_string(ParameterHandler  &prm,
+                     const std::string &text,
+                     const std::string &name = "input");
   };
 
   /// The scene kinds hfpd knows; later issues add to this list.
-  const std::vector<std::string> &scene_kinds();
+  const std::vector<std::string> &
+  scene_kinds();
 } // namespace hfpd
 
 #endif

@@ -17,7 +17,8 @@ namespace hfpd
   class PointEvaluator
   {
   public:
-    PointEvaluator(const DoFHandler<dim> &dofs, const std::vector<Point<dim>> &points);
+    PointEvaluator(const DoFHandler<dim>         &dofs,
+                   const std::vector<Point<dim>> &points);
 
     std::vector<double>
     evaluate(const TrilinosWrappers::MPI::Vector &ghosted_field) const;

@@ -48,17 +48,17 @@ namespace hfpd
 
     struct FlowSide
     {
-      bool                                   prescribed_pressure = false;
-      std::shared_ptr<FunctionParser<dim>>   value; // of x, (y, z,) t
+      bool                                 prescribed_pressure = false;
+      std::shared_ptr<FunctionParser<dim>> value; // of x, (y, z,) t
       /// The value is the constant 0 (an impermeable flux side, the
       /// default): the assembly skips such faces.
-      bool                                   is_zero = false;
+      bool is_zero = false;
     };
 
     struct Source
     {
-      Point<dim>                           location;
-      std::shared_ptr<FunctionParser<1>>   rate; // of t
+      Point<dim>                         location;
+      std::shared_ptr<FunctionParser<1>> rate; // of t
     };
 
     struct SampleLine
@@ -68,17 +68,17 @@ namespace hfpd
       unsigned int n_points;
     };
 
-    Point<dim>                       lower_left;
-    Point<dim>                       upper_right;
-    double                           dx;
-    std::array<unsigned int, dim>    n_cells;
-    double                           horizon;
-    std::vector<LineSegment>         initial_cracks;
-    std::vector<LineSegment>         natural_cracks;
-    std::array<FlowSide, 2 * dim>    flow_sides;
-    std::vector<Source>              sources;
-    std::vector<Point<dim>>          probes;
-    std::vector<SampleLine>          sample_lines;
+    Point<dim>                    lower_left;
+    Point<dim>                    upper_right;
+    double                        dx;
+    std::array<unsigned int, dim> n_cells;
+    double                        horizon;
+    std::vector<LineSegment>      initial_cracks;
+    std::vector<LineSegment>      natural_cracks;
+    std::array<FlowSide, 2 * dim> flow_sides;
+    std::vector<Source>           sources;
+    std::vector<Point<dim>>       probes;
+    std::vector<SampleLine>       sample_lines;
   };
 
   /// Parse 'x, y[, z]' into a point; @p entry names the .prm entry for the

@@ -18,9 +18,8 @@ namespace hfpd
     double storage = m.storage_coefficient;
     if (m.storage_model == "biot")
       {
-        const double K =
-          m.youngs_modulus / (3. * (1. - 2. * m.poissons_ratio));
-        storage = (alpha - m.porosity) * (1. - alpha) / K +
+        const double K = m.youngs_modulus / (3. * (1. - 2. * m.poissons_ratio));
+        storage        = (alpha - m.porosity) * (1. - alpha) / K +
                   m.porosity / m.fluid_bulk_modulus;
       }
     reservoir_properties = {m.permeability, storage, alpha, m.porosity};
@@ -62,9 +61,9 @@ namespace hfpd
                                               const double h) const
   {
     ElementProperties p;
-    p.damage          = phi;
-    p.zone            = zone_of(phi, c1, c2);
-    p.chi_f           = fracture_indicator(phi, c1, c2);
+    p.damage           = phi;
+    p.zone             = zone_of(phi, c1, c2);
+    p.chi_f            = fracture_indicator(phi, c1, c2);
     const double chi_r = 1. - p.chi_f;
     const auto  &r     = reservoir_properties;
     p.permeability = chi_r * r.permeability + p.chi_f * law->permeability(a, h);
@@ -103,7 +102,7 @@ namespace hfpd
           ElementProperties &old = cells[cell->active_cell_index()];
           changed = changed || old.permeability != p.permeability ||
                     old.storage != p.storage;
-          old   = p;
+          old = p;
         }
     // Every rank must take the same decision (rebuild the matrix or not).
     return Utilities::MPI::max(changed ? 1 : 0, tria.get_communicator()) == 1;

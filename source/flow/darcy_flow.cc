@@ -11,9 +11,9 @@
 #include <hfpd/flow/darcy_flow.h>
 #include <hfpd/flow/q1_element_matrices.h>
 
-#include <cmath>
-#include <Teuchos_ParameterList.hpp>
 #include <Epetra_MultiVector.h>
+#include <Teuchos_ParameterList.hpp>
+#include <cmath>
 #include <optional>
 #include <sstream>
 
@@ -113,7 +113,7 @@ namespace hfpd
     for (const auto &source : scene.sources)
       locations.push_back(source.location);
     source_points = std::make_unique<PointEvaluator<dim>>(dofs, locations);
-    matrix_dt = -1;
+    matrix_dt     = -1;
   }
 
   template <int dim>
@@ -184,21 +184,23 @@ namespace hfpd
                            const DamagePermeabilityCoupling<dim> &coupling,
                            const bool                             with_matrix)
   {
-    const double theta = prm.time.theta;
-    const double mu_w  = prm.material.fluid_viscosity;
-    const unsigned int n = fe.n_dofs_per_cell();
+    const double       theta = prm.time.theta;
+    const double       mu_w  = prm.material.fluid_viscosity;
+    const unsigned int n     = fe.n_dofs_per_cell();
 
     if (with_matrix)
       system_matrix = 0;
     system_rhs = 0;
 
-    const MappingQ<dim>   mapping(1);
-    const QGauss<dim - 1> face_quadrature(2);
-    FEFaceValues<dim>     face_values(mapping, fe, face_quadrature,
+    const MappingQ<dim>                  mapping(1);
+    const QGauss<dim - 1>                face_quadrature(2);
+    FEFaceValues<dim>                    face_values(mapping,
+                                  fe,
+                                  face_quadrature,
                                   update_values | update_quadrature_points |
                                     update_JxW_values);
-    FullMatrix<double>    A(n, n), B(n, n);
-    Vector<double>        local_rhs(n), local_old(n);
+    FullMatrix<double>                   A(n, n), B(n, n);
+    Vector<double>                       local_rhs(n), local_old(n);
     std::vector<types::global_dof_index> dof_indices(n);
 
     const double *p_old_local = old_solution.trilinos_vector()[0];
@@ -236,7 +238,7 @@ namespace hfpd
 
     for (const auto &source : source_points->points_on_this_rank())
       {
-        const double q = source_volume(source.point, time, dt);
+        const double   q = source_volume(source.point, time, dt);
         Vector<double> local(n);
         for (unsigned int i = 0; i < n; ++i)
           local(i) = q * source.shape_values[i];
@@ -257,12 +259,12 @@ namespace hfpd
     TrilinosWrappers::MPI::Vector x(owned, comm);
     x = old_solution;
     constraints.set_zero(x);
-    const double rhs_norm = system_rhs.l2_norm();
+    const double  rhs_norm = system_rhs.l2_norm();
     SolverControl control(prm.linear_solver.max_iterations,
                           prm.linear_solver.relative_tolerance * rhs_norm,
                           false,
                           false);
-    unsigned int iterations = 0;
+    unsigned int  iterations = 0;
     if (prm.linear_solver.type == "direct")
       {
         if (!direct)
@@ -302,7 +304,7 @@ namespace hfpd
               }
             amg->initialize(system_matrix, ml_list);
           }
-        const auto scope = section(timer, "flow: CG");
+        const auto                 scope = section(timer, "flow: CG");
         TrilinosWrappers::SolverCG cg(control);
         cg.solve(system_matrix, x, system_rhs, *amg);
         iterations = control.last_step();
@@ -318,14 +320,14 @@ namespace hfpd
   {
     // A scan of the local (owned and ghost) entries is cheap; the search for
     // the place only runs on failure.
-    const auto &local = solution.trilinos_vector();
+    const auto &local  = solution.trilinos_vector();
     bool        finite = true;
     for (int k = 0; k < local.MyLength(); ++k)
       finite = finite && std::isfinite(local[0][k]);
     if (Utilities::MPI::min(finite ? 1 : 0, comm) == 1)
       return;
-    bool   bad = false;
-    Point<dim> where;
+    bool                bad = false;
+    Point<dim>          where;
     const MappingQ<dim> mapping(1);
     for (const auto &cell : dofs.active_cell_iterators())
       if (cell->is_locally_owned() && !bad)
@@ -400,7 +402,7 @@ namespace hfpd
       }
     const auto scope = section(timer, "flow: checks and balance");
     check_finite(time + dt);
-    const StepReport b = balance(time, dt, coupling);
+    const StepReport b      = balance(time, dt, coupling);
     report.injected         = b.injected;
     report.boundary_inflow  = b.boundary_inflow;
     report.stored_change    = b.stored_change;
@@ -419,11 +421,13 @@ namespace hfpd
                           const double                           dt,
                           const DamagePermeabilityCoupling<dim> &coupling) const
   {
-    const double theta = prm.time.theta;
-    const double mu_w  = prm.material.fluid_viscosity;
-    const unsigned int n = fe.n_dofs_per_cell();
-    const MappingQ<dim>   mapping(1);
-    FEFaceValues<dim>     face_values(mapping, fe, QGauss<dim - 1>(2),
+    const double                         theta = prm.time.theta;
+    const double                         mu_w  = prm.material.fluid_viscosity;
+    const unsigned int                   n     = fe.n_dofs_per_cell();
+    const MappingQ<dim>                  mapping(1);
+    FEFaceValues<dim>                    face_values(mapping,
+                                  fe,
+                                  QGauss<dim - 1>(2),
                                   update_values | update_quadrature_points |
                                     update_JxW_values);
     std::vector<types::global_dof_index> dof_indices(n);
@@ -494,7 +498,7 @@ namespace hfpd
   DarcyFlow<dim>::stored_volume(
     const DamagePermeabilityCoupling<dim> &coupling) const
   {
-    const unsigned int n = fe.n_dofs_per_cell();
+    const unsigned int                   n = fe.n_dofs_per_cell();
     std::vector<types::global_dof_index> dof_indices(n);
     double                               stored = 0;
     for (const auto &cell : dofs.active_cell_iterators())

@@ -8,14 +8,17 @@ namespace hfpd
 {
   template <int dim>
   void
-  q1_element_matrices(const typename DoFHandler<dim>::active_cell_iterator &cell,
-                      FullMatrix<double> &mass,
-                      FullMatrix<double> &stiffness)
+  q1_element_matrices(
+    const typename DoFHandler<dim>::active_cell_iterator &cell,
+    FullMatrix<double>                                   &mass,
+    FullMatrix<double>                                   &stiffness)
   {
     const auto        &fe = cell->get_fe();
     const unsigned int n  = fe.n_dofs_per_cell();
     MappingQ<dim>      mapping(1);
-    FEValues<dim>      fe_values(mapping, fe, QGauss<dim>(2),
+    FEValues<dim>      fe_values(mapping,
+                            fe,
+                            QGauss<dim>(2),
                             update_values | update_gradients |
                               update_JxW_values);
     fe_values.reinit(cell);

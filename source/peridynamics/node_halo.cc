@@ -11,9 +11,9 @@ namespace hfpd
   void
   NodeHalo<dim>::build(const std::vector<Point<dim>> &owned_position,
                        const std::vector<types::global_dof_index> &owned_index,
-                       const std::vector<double> &owned_volume,
-                       const double               reach,
-                       const MPI_Comm             comm)
+                       const std::vector<double>                  &owned_volume,
+                       const double                                reach,
+                       const MPI_Comm                              comm)
   {
     position.clear();
     global_index.clear();
@@ -42,7 +42,7 @@ namespace hfpd
 
     // Per destination rank: x (dim numbers), global index, volume.
     std::map<unsigned int, std::vector<double>> send;
-    const double slack = reach * (1 + 1e-10);
+    const double                                slack = reach * (1 + 1e-10);
     for (unsigned int r = 0; r < n_ranks; ++r)
       {
         if (r == my_rank || boxes[r][0] > boxes[r][dim])
@@ -52,8 +52,7 @@ namespace hfpd
           {
             bool inside = true;
             for (unsigned int d = 0; d < dim; ++d)
-              inside = inside &&
-                       owned_position[i][d] >= boxes[r][d] - slack &&
+              inside = inside && owned_position[i][d] >= boxes[r][d] - slack &&
                        owned_position[i][d] <= boxes[r][dim + d] + slack;
             if (!inside)
               continue;
@@ -65,8 +64,7 @@ namespace hfpd
       }
     const auto received = Utilities::MPI::some_to_some(comm, send);
     for (const auto &[rank, buffer] : received)
-      for (std::size_t k = 0; k + dim + 1 < buffer.size() + 0;
-           k += dim + 2)
+      for (std::size_t k = 0; k + dim + 1 < buffer.size() + 0; k += dim + 2)
         {
           Point<dim> p;
           for (unsigned int d = 0; d < dim; ++d)

@@ -46,11 +46,11 @@ namespace hfpd
   void
   PeridynamicSolid<dim>::create_particles()
   {
-    const IndexSet &owned = node_dofs.locally_owned_dofs();
+    const IndexSet   &owned = node_dofs.locally_owned_dofs();
     std::vector<bool> inserted(owned.n_elements(), false);
     std::multimap<typename Triangulation<dim>::active_cell_iterator,
                   Particles::Particle<dim>>
-      new_particles;
+                                         new_particles;
     std::vector<types::global_dof_index> dofs(
       node_dofs.get_fe().n_dofs_per_cell());
     const auto &reference_cell = node_dofs.get_fe().reference_cell();
@@ -118,7 +118,7 @@ namespace hfpd
     // Buckets a little wider than the reach: two nodes within reach then
     // always lie in the same or adjacent buckets, even where rounding puts a
     // node at an exact multiple of delta on either side of a bucket edge.
-    const double bucket = delta * (1 + 1e-6);
+    const double          bucket = delta * (1 + 1e-6);
     std::array<long, dim> n_buckets;
     for (unsigned int d = 0; d < dim; ++d)
       n_buckets[d] = static_cast<long>(
@@ -127,10 +127,11 @@ namespace hfpd
     const auto bucket_of = [&](const Point<dim> &p) {
       std::array<long, dim> b;
       for (unsigned int d = 0; d < dim; ++d)
-        b[d] = std::min<long>(
-          n_buckets[d] - 1,
-          std::max<long>(
-            0, static_cast<long>((p[d] - scene.lower_left[d]) / bucket)));
+        b[d] = std::min<long>(n_buckets[d] - 1,
+                              std::max<long>(0,
+                                             static_cast<long>(
+                                               (p[d] - scene.lower_left[d]) /
+                                               bucket)));
       return b;
     };
     const auto key_of = [&](const std::array<long, dim> &b) {
@@ -148,9 +149,9 @@ namespace hfpd
     bonds.offsets.assign(1, 0);
     for (std::size_t i = 0; i < n_owned; ++i)
       {
-        const auto center = bucket_of(position[i]);
+        const auto            center = bucket_of(position[i]);
         std::array<long, dim> b;
-        const auto visit = [&](const std::array<long, dim> &bucket) {
+        const auto            visit = [&](const std::array<long, dim> &bucket) {
           const auto it = buckets.find(key_of(bucket));
           if (it == buckets.end())
             return;
@@ -186,8 +187,8 @@ namespace hfpd
               }
         // Sort each family by the neighbours' global index, so that the sums
         // run in the same order whatever the partition.
-        const std::size_t begin = bonds.offsets.back();
-        const std::size_t end   = bonds.neighbour.size();
+        const std::size_t        begin = bonds.offsets.back();
+        const std::size_t        end   = bonds.neighbour.size();
         std::vector<std::size_t> order(end - begin);
         for (std::size_t k = 0; k < order.size(); ++k)
           order[k] = begin + k;

@@ -22,15 +22,17 @@ check(std::ofstream     &log,
     " set Storage model = given\n set Storage coefficient s_r = 1e-9\nend\n"
     "subsection Injection\n set Points = 0.5, 0.5\n set Rates = 1e-3\nend\n"
     "subsection Flow boundary conditions\n subsection Right\n" +
-    right_side + "\n end\nend\n"
-    "subsection Time\n set Theta = 1\n set Storage matrix = " + storage +
-    "\nend\nsubsection Linear solver\n set Type = " + solver + "\nend\n");
-  FlowSetup  setup(prm);
-  const auto &flow     = setup.flow;
-  const auto &coupling = setup.coupling;
+    right_side +
+    "\n end\nend\n"
+    "subsection Time\n set Theta = 1\n set Storage matrix = " +
+    storage + "\nend\nsubsection Linear solver\n set Type = " + solver +
+    "\nend\n");
+  FlowSetup               setup(prm);
+  const auto             &flow     = setup.flow;
+  const auto             &coupling = setup.coupling;
   hfpd::PointEvaluator<2> at(flow.dof_handler(),
                              {Point<2>(0.5, 0.5), Point<2>(0.05, 0.05)});
-  double injected = 0, inflow = 0;
+  double                  injected = 0, inflow = 0;
   for (unsigned int step = 0; step < 5; ++step)
     {
       const auto r = setup.flow.advance(step * 0.01, 0.01, coupling, step == 0);

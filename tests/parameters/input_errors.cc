@@ -29,26 +29,51 @@ main(int argc, char **argv)
 {
   dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
   std::ofstream                           &log = initlog();
-  try_input(log, "unknown entry", "subsection Time\n set Time stepp = 0.1\nend\n");
-  try_input(log, "unknown subsection", "subsection Tmie\n set Theta = 1\nend\n");
-  try_input(log, "out-of-range value", "subsection Time\n set Theta = 0.3\nend\n");
-  try_input(log, "malformed value", "subsection Geometry\n set Grid spacing dx = abc\nend\n");
-  try_input(log, "unknown selection", "subsection Scene\n set Kind = flow\nend\n");
-  try_input(log, "dx does not divide the box",
+  try_input(log,
+            "unknown entry",
+            "subsection Time\n set Time stepp = 0.1\nend\n");
+  try_input(log,
+            "unknown subsection",
+            "subsection Tmie\n set Theta = 1\nend\n");
+  try_input(log,
+            "out-of-range value",
+            "subsection Time\n set Theta = 0.3\nend\n");
+  try_input(log,
+            "malformed value",
+            "subsection Geometry\n set Grid spacing dx = abc\nend\n");
+  try_input(log,
+            "unknown selection",
+            "subsection Scene\n set Kind = flow\nend\n");
+  try_input(log,
+            "dx does not divide the box",
             "subsection Geometry\n set Grid spacing dx = 0.03\nend\n");
-  try_input(log, "crack outside the domain",
-            "subsection Cracks\n set Initial cracks = 0.5, 0.5 : 1.5, 0.5\nend\n");
-  try_input(log, "probe outside the domain",
+  try_input(
+    log,
+    "crack outside the domain",
+    "subsection Cracks\n set Initial cracks = 0.5, 0.5 : 1.5, 0.5\nend\n");
+  try_input(log,
+            "probe outside the domain",
             "subsection Output\n set Probe points = 0.5, 2\nend\n");
-  try_input(log, "c1 >= c2",
+  try_input(log,
+            "c1 >= c2",
             "subsection Fracture flow\n set Damage threshold c1 = 0.4\nend\n");
-  try_input(log, "horizon smaller than dx",
+  try_input(log,
+            "horizon smaller than dx",
             "subsection Peridynamics\n set Horizon ratio m = 0.5\nend\n");
-  try_input(log, "point with the wrong dimension",
-            "set Dimension = 3\nsubsection Geometry\n set Lower left corner = 0, 0\nend\n");
-  try_input(log, "malformed function",
-            "subsection Flow boundary conditions\n subsection Left\n  set Value = 1e6*(t\n end\nend\n");
-  try_input(log, "rates do not match points",
-            "subsection Injection\n set Points = 0.5, 0.5\n set Rates = \nend\n");
-  try_input(log, "a valid scene", "subsection Cracks\n set Initial cracks = 0.2, 0.505 : 0.8, 0.505\nend\n");
+  try_input(
+    log,
+    "point with the wrong dimension",
+    "set Dimension = 3\nsubsection Geometry\n set Lower left corner = 0, 0\nend\n");
+  try_input(
+    log,
+    "malformed function",
+    "subsection Flow boundary conditions\n subsection Left\n  set Value = 1e6*(t\n end\nend\n");
+  try_input(
+    log,
+    "rates do not match points",
+    "subsection Injection\n set Points = 0.5, 0.5\n set Rates = \nend\n");
+  try_input(
+    log,
+    "a valid scene",
+    "subsection Cracks\n set Initial cracks = 0.2, 0.505 : 0.8, 0.505\nend\n");
 }

@@ -13,9 +13,9 @@
 
 #include <hfpd/peridynamics/peridynamic_solid.h>
 
-#include "../tests.h"
-
 #include <cmath>
+
+#include "../tests.h"
 
 using namespace dealii;
 
@@ -51,7 +51,8 @@ check(std::ofstream &log, const double m)
   solid.setup();
 
   log.unsetf(std::ios_base::floatfield);
-  log << std::setprecision(6) << "m = " << m << ", delta = " << scene.horizon << std::endl
+  log << std::setprecision(6) << "m = " << m << ", delta = " << scene.horizon
+      << std::endl
       << "  h/dx  h/delta  formula  unweighted  |diff|  gaussian" << std::endl;
   const auto &bonds = solid.families();
   for (const double h_cells : {0.5, 1.5, 2.5, 3.5, 4.5})
@@ -74,7 +75,7 @@ check(std::ofstream &log, const double m)
           }
       const double unweighted = Utilities::MPI::sum(values[0], MPI_COMM_WORLD);
       const double gaussian   = Utilities::MPI::sum(values[1], MPI_COMM_WORLD);
-      const double formula = geometric_damage(h_cells * dx / scene.horizon);
+      const double formula    = geometric_damage(h_cells * dx / scene.horizon);
       log << std::fixed << std::setprecision(4) << "  " << h_cells << "  "
           << h_cells * dx / scene.horizon << "  " << formula << "  "
           << unweighted << "  " << std::abs(unweighted - formula) << "  "

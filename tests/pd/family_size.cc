@@ -14,8 +14,8 @@ template <int dim>
 void
 check(std::ofstream &log)
 {
-  const std::string box = dim == 2 ? "0, 0" : "0, 0, 0";
-  const std::string top = dim == 2 ? "1, 1" : "1, 1, 1";
+  const std::string      box = dim == 2 ? "0, 0" : "0, 0, 0";
+  const std::string      top = dim == 2 ? "1, 1" : "1, 1, 1";
   const hfpd::Parameters prm = parameters_from(
     "set Dimension = " + std::to_string(dim) +
     "\nsubsection Geometry\n set Lower left corner = " + box +
@@ -33,7 +33,7 @@ check(std::ofstream &log)
 
   // Interior: at least one horizon away from every side.
   unsigned int min_size = 1000000, max_size = 0, n_interior = 0;
-  double       volume   = 0;
+  double       volume = 0;
   for (std::size_t i = 0; i < solid.n_owned_nodes(); ++i)
     {
       volume += solid.volume[i];
@@ -48,10 +48,10 @@ check(std::ofstream &log)
       max_size = std::max(max_size, solid.families().family_size(i));
     }
   log << dim << "D, m = 3: interior nodes "
-      << Utilities::MPI::sum(n_interior, MPI_COMM_WORLD)
-      << ", family size min " << Utilities::MPI::min(min_size, MPI_COMM_WORLD)
-      << " max " << Utilities::MPI::max(max_size, MPI_COMM_WORLD)
-      << "; nodes " << dofs.n_dofs() << ", bonds " << solid.n_global_bonds()
+      << Utilities::MPI::sum(n_interior, MPI_COMM_WORLD) << ", family size min "
+      << Utilities::MPI::min(min_size, MPI_COMM_WORLD) << " max "
+      << Utilities::MPI::max(max_size, MPI_COMM_WORLD) << "; nodes "
+      << dofs.n_dofs() << ", bonds " << solid.n_global_bonds()
       << "; sum of node volumes " << Utilities::MPI::sum(volume, MPI_COMM_WORLD)
       << std::endl;
 }

@@ -116,11 +116,12 @@ namespace hfpd
     check_finite(const double time) const;
     /// dt-weighted inflow through the flux sides of @p cell, added to @p local.
     void
-    add_boundary_inflow(const typename DoFHandler<dim>::active_cell_iterator &cell,
-                        const double       time,
-                        const double       dt,
-                        FEFaceValues<dim> &face_values,
-                        Vector<double>    &local) const;
+    add_boundary_inflow(
+      const typename DoFHandler<dim>::active_cell_iterator &cell,
+      const double                                          time,
+      const double                                          dt,
+      FEFaceValues<dim>                                    &face_values,
+      Vector<double>                                       &local) const;
     /// dt-weighted volume injected by source @p source over the step.
     double
     source_volume(const unsigned int source,
@@ -136,18 +137,18 @@ namespace hfpd
     IndexSet                                         owned, relevant;
     AffineConstraints<double>                        constraints;
 
-    TrilinosWrappers::SparseMatrix                   system_matrix;
-    TrilinosWrappers::MPI::Vector                    system_rhs;
-    TrilinosWrappers::MPI::Vector                    solution;     // ghosted
-    TrilinosWrappers::MPI::Vector                    old_solution; // ghosted
+    TrilinosWrappers::SparseMatrix                     system_matrix;
+    TrilinosWrappers::MPI::Vector                      system_rhs;
+    TrilinosWrappers::MPI::Vector                      solution;     // ghosted
+    TrilinosWrappers::MPI::Vector                      old_solution; // ghosted
     std::unique_ptr<TrilinosWrappers::PreconditionAMG> amg;
     std::unique_ptr<TrilinosWrappers::SolverDirect>    direct;
-    double                                           matrix_dt = -1;
-    double                                           matrix_scale = 1;
-    TimerOutput                                     *timer     = nullptr;
+    double                                             matrix_dt    = -1;
+    double                                             matrix_scale = 1;
+    TimerOutput                                       *timer        = nullptr;
 
-    FullMatrix<double>  mass, stiffness; // unit-coefficient element matrices
-    std::vector<double> lumped_mass;     // row sums of mass
+    FullMatrix<double>  mass, stiffness;    // unit-coefficient element matrices
+    std::vector<double> lumped_mass;        // row sums of mass
     std::vector<int>    cell_local_indices; // n_dofs_per_cell per owned cell
 
     /// Where the point sources act (their cells' DoFs and shape values).

@@ -17,9 +17,10 @@ namespace hfpd
   /// element's coefficients in the assembly loop.
   template <int dim>
   void
-  q1_element_matrices(const typename DoFHandler<dim>::active_cell_iterator &cell,
-                      FullMatrix<double> &mass,
-                      FullMatrix<double> &stiffness);
+  q1_element_matrices(
+    const typename DoFHandler<dim>::active_cell_iterator &cell,
+    FullMatrix<double>                                   &mass,
+    FullMatrix<double>                                   &stiffness);
 } // namespace hfpd
 
 #endif

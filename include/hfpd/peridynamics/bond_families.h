@@ -13,11 +13,11 @@ namespace hfpd
   /// through them (random node order is about 8x slower).
   struct BondFamilies
   {
-    std::vector<std::uint64_t> offsets;   // n_owned + 1
-    std::vector<std::int32_t>  neighbour; // local index: owned, then halo
-    std::vector<double>        length;    // |xi| in the reference state
+    std::vector<std::uint64_t> offsets;         // n_owned + 1
+    std::vector<std::int32_t>  neighbour;       // local index: owned, then halo
+    std::vector<double>        length;          // |xi| in the reference state
     std::vector<double>        weighted_volume; // w(|xi|) V_j
-    std::vector<std::uint8_t>  broken;    // 1 once the bond has failed
+    std::vector<std::uint8_t>  broken;          // 1 once the bond has failed
 
     std::size_t
     n_nodes() const

@@ -83,13 +83,13 @@ namespace hfpd
     void
     build_families();
 
-    const Scene<dim>                &scene;
-    const DoFHandler<dim>           &node_dofs;
-    MPI_Comm                         comm;
-    MappingQ<dim>                    mapping;
-    Particles::ParticleHandler<dim>  particle_handler;
-    NodeHalo<dim>                    halo;
-    BondFamilies                     bonds;
+    const Scene<dim>               &scene;
+    const DoFHandler<dim>          &node_dofs;
+    MPI_Comm                        comm;
+    MappingQ<dim>                   mapping;
+    Particles::ParticleHandler<dim> particle_handler;
+    NodeHalo<dim>                   halo;
+    BondFamilies                    bonds;
   };
 } // namespace hfpd
 
