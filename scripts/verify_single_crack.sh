@@ -6,6 +6,10 @@
 #   bash scripts/verify_single_crack.sh
 set -euo pipefail
 cd "$(dirname "$0")/.."
+# The plots need Debian's matplotlib for the system python3.
+if ! dpkg -s python3-matplotlib >/dev/null 2>&1; then
+  apt-get update -q && apt-get install -y -q --no-install-recommends python3-matplotlib
+fi
 results=hfpd-results
 mkdir -p doc/figures "$results"
 sed -e 's/set Theta     = 0.5/set Theta     = 1/' \
