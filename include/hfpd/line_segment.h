@@ -53,16 +53,6 @@ namespace hfpd
       const double scale = 1e-12 * p.distance(q) * (length() + p.distance(q));
       return (oa <= scale && ob >= -scale) || (oa >= -scale && ob <= scale);
     }
-
-    /// Distance of x from the segment.
-    double
-    distance(const Point<2> &x) const
-    {
-      const dealii::Tensor<1, 2> d = b - a;
-      double                     t = ((x - a) * d) / d.norm_square();
-      t                            = std::max(0.0, std::min(1.0, t));
-      return (a + t * d).distance(x);
-    }
   };
 } // namespace hfpd
 

@@ -402,11 +402,9 @@ namespace hfpd
       }
     const auto scope = section(timer, "flow: checks and balance");
     check_finite(time + dt);
-    const StepReport b      = balance(time, dt, coupling);
-    report.injected         = b.injected;
-    report.boundary_inflow  = b.boundary_inflow;
-    report.stored_change    = b.stored_change;
-    report.balance_residual = b.balance_residual;
+    const unsigned int iterations = report.linear_iterations;
+    report                   = balance(time, dt, coupling);
+    report.linear_iterations = iterations;
     return report;
   }
 
