@@ -1,4 +1,5 @@
 #include <hfpd/coupling/damage_permeability_coupling.h>
+#include <hfpd/errors.h>
 
 namespace hfpd
 {
@@ -22,6 +23,14 @@ namespace hfpd
         storage        = (alpha - m.porosity) * (1. - alpha) / K +
                   m.porosity / m.fluid_bulk_modulus;
       }
+    if (m.permeability == 0 && storage == 0)
+      throw InputError(
+        "entries 'Material/Permeability k_r' = 0 and a reservoir storage of 0 "
+        "(from 'Storage model' = " +
+        m.storage_model +
+        "): the pressure of undamaged rock would be undetermined (a singular "
+        "matrix). Give k_r > 0, or a storage s_r > 0 (n_r > 0 or alpha < 1 "
+        "with 'biot', or 'Storage coefficient s_r' > 0 with 'given').");
     reservoir_properties = {m.permeability, storage, alpha, m.porosity};
     // The fracture zone is filled with fluid: n_f = 1 and alpha_f = 1
     // (paper Sect. 2.2), so Eq. 2.2.2 leaves s_f = 1/K_w.

@@ -1,6 +1,7 @@
 // Bad input is refused with a message that names the entry, the value and
 // what is allowed: unknown entries, malformed and out-of-range values, and
-// inconsistent scenes.
+// inconsistent scenes and materials.
+#include <hfpd/coupling/damage_permeability_coupling.h>
 #include <hfpd/scene.h>
 
 #include "../tests.h"
@@ -16,6 +17,7 @@ try_input(std::ofstream &log, const std::string &what, const std::string &text)
         hfpd::Scene<2> scene(prm);
       else
         hfpd::Scene<3> scene(prm);
+      hfpd::DamagePermeabilityCoupling<2> coupling(prm);
       log << "  accepted" << std::endl;
     }
   catch (const hfpd::InputError &e)
@@ -72,6 +74,10 @@ main(int argc, char **argv)
     log,
     "rates do not match points",
     "subsection Injection\n set Points = 0.5, 0.5\n set Rates = \nend\n");
+  try_input(log,
+            "no storage and no permeability",
+            "subsection Material\n set Permeability k_r = 0\n"
+            " set Porosity n_r = 0\n set Biot coefficient alpha = 1\nend\n");
   try_input(
     log,
     "a valid scene",
