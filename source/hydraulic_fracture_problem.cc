@@ -228,27 +228,25 @@ namespace hfpd
     data_out.add_data_vector(damage, "element_damage");
     data_out.add_data_vector(rank, "mpi_rank");
     data_out.build_patches();
-    const std::string name = data_out.write_vtu_with_pvtu_record(
-      output_dir + "/", "solution", vtu_counter, comm, 4);
-    solution_records.emplace_back(time, name);
-    if (Utilities::MPI::this_mpi_process(comm) == 0)
-      {
-        std::ofstream pvd(output_dir + "/solution.pvd");
-        DataOutBase::write_pvd_record(pvd, solution_records);
-      }
-
+    // One .pvtu per output step and a .pvd time record beside it, for the
+    // mesh fields and for the PD nodes alike.
+    const auto write_record =
+      [&](const auto &out, const std::string &base, auto &records) {
+        records.emplace_back(time,
+                             out.write_vtu_with_pvtu_record(
+                               output_dir + "/", base, vtu_counter, comm, 4));
+        if (Utilities::MPI::this_mpi_process(comm) == 0)
+          {
+            std::ofstream pvd(output_dir + "/" + base + ".pvd");
+            DataOutBase::write_pvd_record(pvd, records);
+          }
+      };
+    write_record(data_out, "solution", solution_records);
     if (solid)
       {
         Particles::DataOut<dim> particles_out;
         particles_out.build_patches(solid->particles(), {"damage"});
-        const std::string node_name = particles_out.write_vtu_with_pvtu_record(
-          output_dir + "/", "pd_nodes", vtu_counter, comm, 4);
-        node_records.emplace_back(time, node_name);
-        if (Utilities::MPI::this_mpi_process(comm) == 0)
-          {
-            std::ofstream pvd(output_dir + "/pd_nodes.pvd");
-            DataOutBase::write_pvd_record(pvd, node_records);
-          }
+        write_record(particles_out, "pd_nodes", node_records);
       }
     ++vtu_counter;
   }

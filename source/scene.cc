@@ -40,12 +40,16 @@ namespace hfpd
     std::shared_ptr<FunctionParser<dim>>
     make_function(const std::string &expression,
                   const std::string &entry,
-                  const std::string &vars)
+                  const std::string &vars,
+                  const bool         time_dependent)
     {
       auto f = std::make_shared<FunctionParser<dim>>(1);
       try
         {
-          f->initialize(vars, expression, {{"pi", numbers::PI}}, true);
+          f->initialize(vars,
+                        expression,
+                        {{"pi", numbers::PI}},
+                        time_dependent);
           Point<dim>   p;
           const double v = f->value(p);
           (void)v;
@@ -167,7 +171,7 @@ namespace hfpd
                                   "/Value";
         flow_sides[s].prescribed_pressure = (side.type == "pressure");
         flow_sides[s].value =
-          make_function<dim>(side.expression, entry, variables(dim));
+          make_function<dim>(side.expression, entry, variables(dim), true);
         try
           {
             flow_sides[s].is_zero =
@@ -193,20 +197,8 @@ namespace hfpd
         if (!contains(source.location))
           throw InputError("entry 'Injection/Points': '" + points[i] +
                            "' lies outside the domain.");
-        auto rate = std::make_shared<FunctionParser<1>>(1);
-        try
-          {
-            // The rate is a function of time alone: t is its only variable.
-            rate->initialize("t", rates[i], {{"pi", numbers::PI}}, false);
-            const double v = rate->value(Point<1>());
-            (void)v;
-          }
-        catch (...)
-          {
-            throw InputError("entry 'Injection/Rates': cannot parse '" +
-                             rates[i] + "' as a function of t.");
-          }
-        source.rate = rate;
+        // The rate is a function of time alone: t is its only variable.
+        source.rate = make_function<1>(rates[i], "Injection/Rates", "t", false);
         sources.push_back(source);
       }
 

@@ -39,7 +39,6 @@ namespace hfpd
     const parallel::distributed::Triangulation<dim> &tria)
     : scene(scene)
     , prm(prm)
-    , tria(tria)
     , comm(tria.get_communicator())
     , fe(1)
     , dofs(tria)
@@ -65,10 +64,8 @@ namespace hfpd
     solution.reinit(owned, relevant, comm);
     old_solution.reinit(owned, relevant, comm);
     // Initial state: p = 0 inside, the prescribed pressures on their sides
-    // already at t = 0. A load applied "suddenly" thus acts from t = 0+,
-    // and the consistent storage matrix does not see a jump of the boundary
-    // values in the first step (which would leave undershoots in nearly
-    // impermeable regions that never diffuse away).
+    // already at t = 0, so that a load applied "suddenly" acts from t = 0+
+    // and the first step does not see the boundary values jump.
     {
       TrilinosWrappers::MPI::Vector initial(owned, comm);
       constraints.distribute(initial);
@@ -403,8 +400,8 @@ namespace hfpd
     const auto scope = section(timer, "flow: checks and balance");
     check_finite(time + dt);
     const unsigned int iterations = report.linear_iterations;
-    report                   = balance(time, dt, coupling);
-    report.linear_iterations = iterations;
+    report                        = balance(time, dt, coupling);
+    report.linear_iterations      = iterations;
     return report;
   }
 

@@ -128,14 +128,13 @@ namespace hfpd
                   const double       time,
                   const double       dt) const;
 
-    const Scene<dim>                                &scene;
-    const Parameters                                &prm;
-    const parallel::distributed::Triangulation<dim> &tria;
-    MPI_Comm                                         comm;
-    FE_Q<dim>                                        fe;
-    DoFHandler<dim>                                  dofs;
-    IndexSet                                         owned, relevant;
-    AffineConstraints<double>                        constraints;
+    const Scene<dim>         &scene;
+    const Parameters         &prm;
+    MPI_Comm                  comm;
+    FE_Q<dim>                 fe;
+    DoFHandler<dim>           dofs;
+    IndexSet                  owned, relevant;
+    AffineConstraints<double> constraints;
 
     TrilinosWrappers::SparseMatrix                     system_matrix;
     TrilinosWrappers::MPI::Vector                      system_rhs;
