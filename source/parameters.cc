@@ -23,7 +23,8 @@ namespace hfpd
     // The selection is by name so that later scene kinds (consolidation,
     // pressure driven, fluid driven) are added here and in
     // HydraulicFractureProblem::run() without renumbering anything.
-    static const std::vector<std::string> kinds = {"flow only"};
+    static const std::vector<std::string> kinds = {"flow only",
+                                                   "pressure driven"};
     return kinds;
   }
 
@@ -164,6 +165,12 @@ namespace hfpd
   MaterialParameters::declare(ParameterHandler &prm)
   {
     prm.enter_subsection("Material");
+    prm.declare_entry("Fracture energy Gc",
+                      "100",
+                      Double(0),
+                      "Critical energy release rate [J/m^2]; gives the "
+                      "critical stretch unless 'Solid/Critical stretch s_c' "
+                      "is set.");
     prm.declare_entry("Young's modulus E",
                       "1e8",
                       Double(1e-12),
@@ -212,6 +219,7 @@ namespace hfpd
   MaterialParameters::parse(ParameterHandler &prm)
   {
     prm.enter_subsection("Material");
+    fracture_energy     = prm.get_double("Fracture energy Gc");
     youngs_modulus      = prm.get_double("Young's modulus E");
     poissons_ratio      = prm.get_double("Poisson's ratio nu");
     biot_coefficient    = prm.get_double("Biot coefficient alpha");
@@ -304,6 +312,144 @@ namespace hfpd
   }
 
   void
+  SolidBoundaryParameters::declare(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Solid boundary conditions");
+    prm.declare_entry(
+      "Layer thickness",
+      "0",
+      Double(0),
+      "Displacement conditions act on every node within this distance of "
+      "their side [m]; 0: the boundary nodes only. A layer 2 delta thick "
+      "removes the PD surface effect from the free interior.");
+    for (const char *side : FlowBoundaryParameters::side_names)
+      {
+        prm.enter_subsection(side);
+        prm.declare_entry(
+          "Type",
+          "free",
+          Selection("free|fixed|roller|displacement|traction"),
+          "'free': no condition; 'fixed': u = 0; 'roller': normal "
+          "displacement 0, tangential free; 'displacement': u = Value; "
+          "'traction': Value is the traction vector [Pa], applied as nodal "
+          "forces on the boundary nodes.");
+        prm.declare_entry("Value",
+                          "",
+                          Anything(),
+                          "For 'displacement' [m] and 'traction' [Pa]: one "
+                          "function of x, y (z in 3D) and t per component, "
+                          "separated by ';'.");
+        prm.leave_subsection();
+      }
+    prm.leave_subsection();
+  }
+
+  void
+  SolidBoundaryParameters::parse(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Solid boundary conditions");
+    layer_thickness = prm.get_double("Layer thickness");
+    for (unsigned int s = 0; s < sides.size(); ++s)
+      {
+        prm.enter_subsection(FlowBoundaryParameters::side_names[s]);
+        sides[s].type       = prm.get("Type");
+        sides[s].expression = prm.get("Value");
+        prm.leave_subsection();
+      }
+    prm.leave_subsection();
+  }
+
+  void
+  SolidParameters::declare(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Solid");
+    prm.declare_entry("Critical stretch s_c",
+                      "0",
+                      Double(0),
+                      "Bonds stretched beyond s_c break. 0: from Gc, "
+                      "s_c = sqrt(5 pi Gc/(12 E delta)) in plane strain "
+                      "(paper Eq. 1.13.2 with the factor pi of erratum E1), "
+                      "sqrt(5 Gc/(6 E delta)) in 3D.");
+    prm.declare_entry("Body force",
+                      "",
+                      Anything(),
+                      "Body force per unit volume, 'bx, by[, bz]' [N/m^3]; "
+                      "empty: none.");
+    prm.declare_entry(
+      "Solver",
+      "newton amg",
+      Selection("newton amg|adr"),
+      "'newton amg': Newton on the linearised OSB tangent (Sarego et al. "
+      "2016), CG preconditioned by ML multigrid with the rigid-body modes; "
+      "'adr': adaptive dynamic relaxation (Kilic and Madenci 2010), the "
+      "paper's method, much slower.");
+    prm.declare_entry("Residual tolerance",
+                      "1e-8",
+                      Double(1e-15, 1),
+                      "Both solvers stop when |r| <= tolerance |r_0|, r the "
+                      "nodal force residual and r_0 the residual of the "
+                      "prescribed displacements alone (the load to carry).");
+    prm.declare_entry("Maximum Newton iterations",
+                      "10",
+                      Integer(1),
+                      "Newton steps per solve before the run stops with an "
+                      "error.");
+    prm.declare_entry("Maximum ADR iterations",
+                      "2000000",
+                      Integer(1),
+                      "ADR iterations per solve before the run stops with "
+                      "an error.");
+    prm.declare_entry("Maximum cascade rounds",
+                      "500",
+                      Integer(1),
+                      "Solve - break - solve rounds in one step. When the "
+                      "cap is hit the step is accepted with the bonds that "
+                      "still exceed s_c, and the run says so.");
+    prm.declare_entry("Maximum CG iterations",
+                      "2000",
+                      Integer(1),
+                      "CG iterations per Newton step before the run stops "
+                      "with an error.");
+    prm.leave_subsection();
+  }
+
+  void
+  SolidParameters::parse(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Solid");
+    critical_stretch      = prm.get_double("Critical stretch s_c");
+    body_force            = prm.get("Body force");
+    solver                = prm.get("Solver");
+    residual_tolerance    = prm.get_double("Residual tolerance");
+    max_newton_iterations = prm.get_integer("Maximum Newton iterations");
+    max_adr_iterations    = prm.get_integer("Maximum ADR iterations");
+    max_cascade_rounds    = prm.get_integer("Maximum cascade rounds");
+    max_cg_iterations     = prm.get_integer("Maximum CG iterations");
+    prm.leave_subsection();
+  }
+
+  void
+  PressureDrivenParameters::declare(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Pressure driven");
+    prm.declare_entry("Crack pressure",
+                      "0",
+                      Anything(),
+                      "Pore pressure prescribed on the nodes of the "
+                      "fracture-zone elements, a function of t [Pa] "
+                      "(paper Sect. 4.3: 60.5e6*t/2200).");
+    prm.leave_subsection();
+  }
+
+  void
+  PressureDrivenParameters::parse(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Pressure driven");
+    crack_pressure = prm.get("Crack pressure");
+    prm.leave_subsection();
+  }
+
+  void
   InjectionParameters::declare(ParameterHandler &prm)
   {
     prm.enter_subsection("Injection");
@@ -340,6 +486,16 @@ namespace hfpd
                       Double(1e-300),
                       "Time step dt [s]; steps are shortened to land "
                       "exactly on sample and verification times.");
+    prm.declare_entry("Refined time step",
+                      "0",
+                      Double(0),
+                      "If > 0: the time step after 'Refine after' [s], to "
+                      "resolve an event (crack initiation) finely after a "
+                      "coarse approach.");
+    prm.declare_entry("Refine after",
+                      "0",
+                      Double(0),
+                      "Time from which 'Refined time step' is used [s].");
     prm.declare_entry("Theta",
                       "1",
                       Double(0.5, 1),
@@ -362,7 +518,9 @@ namespace hfpd
   {
     prm.enter_subsection("Time");
     end_time       = prm.get_double("End time");
-    time_step      = prm.get_double("Time step");
+    time_step         = prm.get_double("Time step");
+    refined_time_step = prm.get_double("Refined time step");
+    refine_after      = prm.get_double("Refine after");
     theta          = prm.get_double("Theta");
     storage_matrix = prm.get("Storage matrix");
     prm.leave_subsection();
@@ -464,10 +622,18 @@ namespace hfpd
     prm.declare_entry(
       "Exact solution",
       "none",
-      Selection("none|single crack diffusion"),
+      Selection("none|single crack diffusion|sneddon"),
       "'single crack diffusion': paper Ex. 2, P/P0 along the first initial "
       "crack against Eq. 4.3 (pressure P0 on the crack's start x = x1, "
-      "diffusivity D = K_w k_f/mu_w); written to verification.csv.");
+      "diffusivity D = K_w k_f/mu_w); 'sneddon': paper Ex. 3, the half "
+      "opening along the first initial crack against Eq. 4.5 at the "
+      "'Check times', and the crack pressure at initiation against "
+      "Griffith's; written to verification.csv.");
+    prm.declare_entry("Check times",
+                      "",
+                      List(Double(0)),
+                      "'sneddon': times at which the opening is compared "
+                      "[s].");
     prm.declare_entry("Reference pressure P0",
                       "9.5e6",
                       Double(1e-300),
@@ -497,6 +663,7 @@ namespace hfpd
     exact_solution      = prm.get("Exact solution");
     reference_pressure  = prm.get_double("Reference pressure P0");
     dimensionless_times = parse_doubles(prm.get("Dimensionless times T_d"));
+    check_times         = parse_doubles(prm.get("Check times"));
     n_points            = prm.get_integer("Number of points");
     tolerance           = prm.get_double("Tolerance");
     prm.leave_subsection();
@@ -516,6 +683,9 @@ namespace hfpd
     MaterialParameters::declare(prm);
     FractureFlowParameters::declare(prm);
     FlowBoundaryParameters::declare(prm);
+    SolidBoundaryParameters::declare(prm);
+    SolidParameters::declare(prm);
+    PressureDrivenParameters::declare(prm);
     InjectionParameters::declare(prm);
     TimeParameters::declare(prm);
     LinearSolverParameters::declare(prm);
@@ -534,6 +704,9 @@ namespace hfpd
     material.parse(prm);
     fracture.parse(prm);
     flow_boundary.parse(prm);
+    solid_boundary.parse(prm);
+    solid.parse(prm);
+    pressure_driven.parse(prm);
     injection.parse(prm);
     time.parse(prm);
     linear_solver.parse(prm);

@@ -41,9 +41,10 @@ namespace hfpd
     make_function(const std::string &expression,
                   const std::string &entry,
                   const std::string &vars,
-                  const bool         time_dependent)
+                  const bool         time_dependent,
+                  const unsigned int n_components = 1)
     {
-      auto f = std::make_shared<FunctionParser<dim>>(1);
+      auto f = std::make_shared<FunctionParser<dim>>(n_components);
       try
         {
           f->initialize(vars,
@@ -56,9 +57,12 @@ namespace hfpd
         }
       catch (...)
         {
-          throw InputError("entry '" + entry + "': cannot parse '" +
-                           expression + "' as a function of " + vars +
-                           " (muparser syntax, e.g. '9.5e6' or '1e-3*t').");
+          throw InputError(
+            "entry '" + entry + "': cannot parse '" + expression + "' as " +
+            (n_components > 1 ? std::to_string(n_components) +
+                                  " functions separated by ';'" :
+                                std::string("a function")) +
+            " of " + vars + " (muparser syntax, e.g. '9.5e6' or '1e-3*t').");
         }
       return f;
     }
@@ -182,6 +186,39 @@ namespace hfpd
             flow_sides[s].is_zero = false; // an expression, not a number
           }
       }
+
+    const bool needs_solid = prm.scene.kind != "flow only";
+    bool       anchored    = false;
+    for (unsigned int s = 0; s < 2 * dim; ++s)
+      {
+        const auto       &side  = prm.solid_boundary.sides[s];
+        const std::string entry = std::string("Solid boundary conditions/") +
+                                  FlowBoundaryParameters::side_names[s] +
+                                  "/Value";
+        solid_sides[s].type = side.type;
+        if (side.type == "displacement" || side.type == "traction")
+          solid_sides[s].value = make_function<dim>(
+            side.expression, entry, variables(dim), true, dim);
+        anchored = anchored || side.type == "fixed" ||
+                   side.type == "roller" || side.type == "displacement";
+      }
+    if (needs_solid && !anchored)
+      throw InputError(
+        "Solid boundary conditions: scene kind '" + prm.scene.kind +
+        "' solves a quasi-static solid, which needs at least one side that "
+        "is 'fixed', 'roller' or 'displacement' (otherwise its rigid-body "
+        "motion is undetermined); all sides are 'free' or 'traction'.");
+    solid_layer_thickness = prm.solid_boundary.layer_thickness;
+    if (!prm.solid.body_force.empty())
+      body_force = parse_point<dim>(prm.solid.body_force, "Solid/Body force");
+    crack_pressure = make_function<1>(prm.pressure_driven.crack_pressure,
+                                      "Pressure driven/Crack pressure",
+                                      "t",
+                                      false);
+    if (prm.scene.kind == "pressure driven" && initial_cracks.empty())
+      throw InputError("Scene/Kind = pressure driven: the crack pressure acts "
+                       "on an initial crack, but 'Cracks/Initial cracks' is "
+                       "empty.");
 
     const auto points = split(prm.injection.points, ';');
     const auto rates  = split(prm.injection.rates, ';');

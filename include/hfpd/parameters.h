@@ -63,6 +63,7 @@ namespace hfpd
   /// Material properties, named as in the paper's tables.
   struct MaterialParameters
   {
+    double      fracture_energy;
     double      youngs_modulus;
     double      poissons_ratio;
     double      biot_coefficient;
@@ -108,6 +109,50 @@ namespace hfpd
     parse(ParameterHandler &prm);
   };
 
+  /// Solid condition on one side of the box.
+  struct SideSolidCondition
+  {
+    std::string type;       // free, fixed, roller, displacement, traction
+    std::string expression; // dim components separated by ';'
+  };
+
+  struct SolidBoundaryParameters
+  {
+    std::array<SideSolidCondition, 6> sides;
+    double                            layer_thickness;
+    static void
+    declare(ParameterHandler &prm);
+    void
+    parse(ParameterHandler &prm);
+  };
+
+  /// The peridynamic solid: failure, loads and the quasi-static solver.
+  struct SolidParameters
+  {
+    double       critical_stretch; // 0: from Gc
+    std::string  body_force;
+    std::string  solver;
+    double       residual_tolerance;
+    unsigned int max_newton_iterations;
+    unsigned int max_adr_iterations;
+    unsigned int max_cascade_rounds;
+    unsigned int max_cg_iterations;
+    static void
+    declare(ParameterHandler &prm);
+    void
+    parse(ParameterHandler &prm);
+  };
+
+  /// The 'pressure driven' scene kind (paper Sect. 4.3).
+  struct PressureDrivenParameters
+  {
+    std::string crack_pressure; // function of t
+    static void
+    declare(ParameterHandler &prm);
+    void
+    parse(ParameterHandler &prm);
+  };
+
   struct InjectionParameters
   {
     std::string points;
@@ -122,6 +167,8 @@ namespace hfpd
   {
     double      end_time;
     double      time_step;
+    double      refined_time_step;
+    double      refine_after;
     double      theta;
     std::string storage_matrix;
     static void
@@ -161,6 +208,7 @@ namespace hfpd
     std::string         exact_solution;
     double              reference_pressure;
     std::vector<double> dimensionless_times;
+    std::vector<double> check_times;
     unsigned int        n_points;
     double              tolerance;
     static void
@@ -178,8 +226,11 @@ namespace hfpd
     PeridynamicParameters  peridynamics;
     MaterialParameters     material;
     FractureFlowParameters fracture;
-    FlowBoundaryParameters flow_boundary;
-    InjectionParameters    injection;
+    FlowBoundaryParameters   flow_boundary;
+    SolidBoundaryParameters  solid_boundary;
+    SolidParameters          solid;
+    PressureDrivenParameters pressure_driven;
+    InjectionParameters      injection;
     TimeParameters         time;
     LinearSolverParameters linear_solver;
     OutputParameters       output;

@@ -55,6 +55,15 @@ namespace hfpd
       bool is_zero = false;
     };
 
+    /// Solid condition of one side: 'free', 'fixed', 'roller',
+    /// 'displacement' or 'traction'; the value (dim components of x, (y,
+    /// z,) t) for the last two.
+    struct SolidSide
+    {
+      std::string                          type = "free";
+      std::shared_ptr<FunctionParser<dim>> value;
+    };
+
     struct Source
     {
       Point<dim>                         location;
@@ -76,6 +85,14 @@ namespace hfpd
     std::vector<LineSegment>      initial_cracks;
     std::vector<LineSegment>      natural_cracks;
     std::array<FlowSide, 2 * dim> flow_sides;
+    std::array<SolidSide, 2 * dim> solid_sides;
+    /// Displacement conditions act on the nodes within this distance of
+    /// their side (0: the boundary nodes).
+    double solid_layer_thickness = 0;
+    /// Body force per unit volume [N/m^3].
+    Point<dim> body_force;
+    /// Pressure on the crack's fracture zone ('pressure driven'), of t.
+    std::shared_ptr<FunctionParser<1>> crack_pressure;
     std::vector<Source>           sources;
     std::vector<Point<dim>>       probes;
     std::vector<SampleLine>       sample_lines;

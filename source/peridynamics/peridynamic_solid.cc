@@ -19,22 +19,29 @@ namespace hfpd
     , node_dofs(node_dofs)
     , comm(comm)
     , mapping(1)
-    , particle_handler(node_dofs.get_triangulation(), mapping, 1)
+    , particle_handler(node_dofs.get_triangulation(), mapping, 1 + dim)
   {}
 
   template <int dim>
   void
-  PeridynamicSolid<dim>::setup()
+  PeridynamicSolid<dim>::setup(const bool with_mechanics)
   {
     create_particles();
     compute_volumes();
-    halo.build(position, global_index, volume, scene.horizon, comm);
+    // Forces need u within delta of the owned nodes and the dilatation of
+    // every family member, i.e. u within 2 delta; damage alone needs delta.
+    const double reach = (with_mechanics ? 2 : 1) * scene.horizon;
+    halo.build(position, global_index, volume, reach, comm);
     position.insert(position.end(), halo.position.begin(), halo.position.end());
     global_index.insert(global_index.end(),
                         halo.global_index.begin(),
                         halo.global_index.end());
     volume.insert(volume.end(), halo.volume.begin(), halo.volume.end());
-    build_families();
+    build_families(with_mechanics);
+    exchange.reinit(node_dofs.locally_owned_dofs(),
+                    global_index,
+                    n_owned_nodes(),
+                    comm);
     update_damage();
   }
 
@@ -111,7 +118,7 @@ namespace hfpd
   // 3^dim buckets around it. Owned and halo nodes are both candidates.
   template <int dim>
   void
-  PeridynamicSolid<dim>::build_families()
+  PeridynamicSolid<dim>::build_families(const bool with_halo_families)
   {
     const double delta = scene.horizon;
     const double reach = delta * (1 + 1e-10); // nodes at exactly delta count
@@ -141,50 +148,91 @@ namespace hfpd
       return k;
     };
     std::unordered_map<long, std::vector<std::int32_t>> buckets;
-    for (std::size_t j = 0; j < position.size(); ++j)
-      buckets[key_of(bucket_of(position[j]))].push_back(j);
+    const auto fill_buckets = [&]() {
+      buckets.clear();
+      for (std::size_t j = 0; j < position.size(); ++j)
+        buckets[key_of(bucket_of(position[j]))].push_back(j);
+    };
+    // Call visit(j, r) for every node j != i within delta of node i.
+    const auto for_each_neighbour = [&](const std::size_t i, const auto &visit) {
+      const auto            center = bucket_of(position[i]);
+      std::array<long, dim> b;
+      for (int o0 = -1; o0 <= 1; ++o0)
+        for (int o1 = -1; o1 <= 1; ++o1)
+          for (int o2 = (dim == 3 ? -1 : 0); o2 <= (dim == 3 ? 1 : 0); ++o2)
+            {
+              const int offset[3] = {o0, o1, o2};
+              bool      valid     = true;
+              for (unsigned int d = 0; d < dim; ++d)
+                {
+                  b[d]  = center[d] + offset[d];
+                  valid = valid && b[d] >= 0 && b[d] < n_buckets[d];
+                }
+              if (!valid)
+                continue;
+              const auto it = buckets.find(key_of(b));
+              if (it == buckets.end())
+                continue;
+              for (const std::int32_t j : it->second)
+                if (j != static_cast<std::int32_t>(i))
+                  {
+                    const double r = position[i].distance(position[j]);
+                    if (r <= reach)
+                      visit(j, r);
+                  }
+            }
+    };
 
     const std::size_t n_owned = n_owned_nodes();
-    bonds                     = BondFamilies();
-    bonds.offsets.assign(1, 0);
-    for (std::size_t i = 0; i < n_owned; ++i)
+    fill_buckets();
+    n_family = n_owned;
+    if (with_halo_families && position.size() > n_owned)
       {
-        const auto            center = bucket_of(position[i]);
-        std::array<long, dim> b;
-        const auto            visit = [&](const std::array<long, dim> &bucket) {
-          const auto it = buckets.find(key_of(bucket));
-          if (it == buckets.end())
-            return;
-          for (const std::int32_t j : it->second)
-            {
-              if (j == static_cast<std::int32_t>(i))
-                continue;
-              const double r = position[i].distance(position[j]);
-              if (r > reach)
-                continue;
-              bonds.neighbour.push_back(j);
-              bonds.length.push_back(r);
-              bonds.weighted_volume.push_back(
-                std::exp(-r * r / (delta * delta)) * volume[j]);
-              bonds.broken.push_back(
-                scene.bond_is_cut(position[i], position[j]) ? 1 : 0);
-            }
+        // The halo nodes within delta of an owned node need their own
+        // families (their dilatation enters the owned forces): put them
+        // first in the halo, the outer halo (u only) after them.
+        std::vector<bool> near(position.size(), false);
+        for (std::size_t i = 0; i < n_owned; ++i)
+          for_each_neighbour(i, [&](const std::int32_t j, double) {
+            near[j] = true;
+          });
+        std::vector<std::size_t> order;
+        for (std::size_t j = 0; j < n_owned; ++j)
+          order.push_back(j);
+        for (int pass = 0; pass < 2; ++pass)
+          for (std::size_t j = n_owned; j < position.size(); ++j)
+            if (near[j] == (pass == 0))
+              order.push_back(j);
+        n_family = n_owned + std::count(near.begin() + n_owned, near.end(), true);
+        const auto permute = [&](auto &array) {
+          auto copy = array;
+          for (std::size_t k = 0; k < order.size(); ++k)
+            array[k] = copy[order[k]];
         };
-        // Loop over the 3^dim neighbouring buckets.
-        for (int o0 = -1; o0 <= 1; ++o0)
-          for (int o1 = -1; o1 <= 1; ++o1)
-            for (int o2 = (dim == 3 ? -1 : 0); o2 <= (dim == 3 ? 1 : 0); ++o2)
-              {
-                const int offset[3] = {o0, o1, o2};
-                bool      valid     = true;
-                for (unsigned int d = 0; d < dim; ++d)
-                  {
-                    b[d]  = center[d] + offset[d];
-                    valid = valid && b[d] >= 0 && b[d] < n_buckets[d];
-                  }
-                if (valid)
-                  visit(b);
-              }
+        permute(position);
+        permute(global_index);
+        permute(volume);
+        fill_buckets();
+      }
+
+    bonds = BondFamilies();
+    bonds.offsets.assign(1, 0);
+    for (std::size_t i = 0; i < n_family; ++i)
+      {
+        for_each_neighbour(i, [&](const std::int32_t j, const double r) {
+          bonds.neighbour.push_back(j);
+          bonds.length.push_back(r);
+          bonds.weighted_volume.push_back(std::exp(-r * r / (delta * delta)) *
+                                          volume[j]);
+          // Decide the cut with the two ends in a fixed order, so that both
+          // copies of a bond (on one rank or two) agree.
+          const bool forward = global_index[i] < global_index[j];
+          bonds.broken.push_back(
+            scene.bond_is_cut(position[forward ? i : j],
+                              position[forward ? j : i]) ?
+              1 :
+              0);
+        });
         // Sort each family by the neighbours' global index, so that the sums
         // run in the same order whatever the partition.
         const std::size_t        begin = bonds.offsets.back();
@@ -237,6 +285,54 @@ namespace hfpd
     std::size_t i = 0;
     for (auto &particle : particle_handler)
       particle.get_properties()[0] = damage[i++];
+  }
+
+  // A bond breaks once its stretch s = (|xi + eta| - |xi|)/|xi| exceeds s_c,
+  // and stays broken. The halo families are updated too: both copies of a
+  // bond see the same u (the halo values equal the owner's), so they agree.
+  template <int dim>
+  types::global_dof_index
+  PeridynamicSolid<dim>::break_bonds(const std::vector<double> &u,
+                                     const double               s_c)
+  {
+    std::size_t newly_broken = 0;
+    for (std::size_t i = 0; i < n_family; ++i)
+      for (auto k = bonds.offsets[i]; k < bonds.offsets[i + 1]; ++k)
+        {
+          if (bonds.broken[k])
+            continue;
+          const std::size_t j = bonds.neighbour[k];
+          double            deformed2 = 0;
+          for (unsigned int d = 0; d < dim; ++d)
+            {
+              const double y = position[j][d] - position[i][d] +
+                               u[dim * j + d] - u[dim * i + d];
+              deformed2 += y * y;
+            }
+          const double stretch =
+            (std::sqrt(deformed2) - bonds.length[k]) / bonds.length[k];
+          if (stretch > s_c)
+            {
+              bonds.broken[k] = 1;
+              newly_broken += (i < n_owned_nodes());
+            }
+        }
+    // Each bond is counted once from each end.
+    return Utilities::MPI::sum<types::global_dof_index>(newly_broken, comm) / 2;
+  }
+
+  template <int dim>
+  void
+  PeridynamicSolid<dim>::copy_displacement_to_particles(
+    const std::vector<double> &u)
+  {
+    std::size_t i = 0;
+    for (auto &particle : particle_handler)
+      {
+        for (unsigned int d = 0; d < dim; ++d)
+          particle.get_properties()[1 + d] = u[dim * i + d];
+        ++i;
+      }
   }
 
   template <int dim>

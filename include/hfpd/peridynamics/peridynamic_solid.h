@@ -12,6 +12,7 @@
 #include <deal.II/particles/particle_handler.h>
 
 #include <hfpd/peridynamics/bond_families.h>
+#include <hfpd/peridynamics/halo_exchange.h>
 #include <hfpd/peridynamics/node_halo.h>
 #include <hfpd/scene.h>
 
@@ -32,9 +33,60 @@ namespace hfpd
                      const MPI_Comm         comm);
 
     /// Create the particles, node volumes, halo and families; break the
-    /// bonds that cross initial or natural cracks.
+    /// bonds that cross initial or natural cracks. @p with_mechanics: also
+    /// the outer halo (2 delta) and the families of the halo nodes within
+    /// delta, which the forces and the tangent need.
     void
-    setup();
+    setup(const bool with_mechanics = false);
+
+    /// Break the intact bonds whose stretch under the displacement @p u
+    /// (dim values per local node) exceeds @p s_c; returns the number of
+    /// newly broken bonds over all ranks.
+    types::global_dof_index
+    break_bonds(const std::vector<double> &u, const double s_c);
+
+    /// Copy the owned nodes' displacement into the particle properties.
+    void
+    copy_displacement_to_particles(const std::vector<double> &u);
+
+    /// Owned nodes, then the halo nodes that have families ([0, n_family)),
+    /// then the outer halo.
+    std::size_t
+    n_family_nodes() const
+    {
+      return n_family;
+    }
+
+    std::size_t
+    n_local_nodes() const
+    {
+      return position.size();
+    }
+
+    /// Fill the halo part of a node field from the owners.
+    const HaloExchange &
+    halo_exchange() const
+    {
+      return exchange;
+    }
+
+    const DoFHandler<dim> &
+    node_dof_handler() const
+    {
+      return node_dofs;
+    }
+
+    MPI_Comm
+    communicator() const
+    {
+      return comm;
+    }
+
+    const Scene<dim> &
+    scene_of() const
+    {
+      return scene;
+    }
 
     /// Nodal damage phi_i = 1 - sum_j w V_j mu_ij / sum_j w V_j (Eq. 1.13.4)
     /// with the Gaussian influence function w = exp(-|xi|^2/delta^2).
@@ -81,7 +133,7 @@ namespace hfpd
     void
     compute_volumes();
     void
-    build_families();
+    build_families(const bool with_halo_families);
 
     const Scene<dim>               &scene;
     const DoFHandler<dim>          &node_dofs;
@@ -90,6 +142,8 @@ namespace hfpd
     Particles::ParticleHandler<dim> particle_handler;
     NodeHalo<dim>                   halo;
     BondFamilies                    bonds;
+    std::size_t                     n_family = 0;
+    HaloExchange                    exchange;
   };
 } // namespace hfpd
 

@@ -1,0 +1,69 @@
+// hfpd: Newton's method on the linearised OSB tangent, CG + ML multigrid.
+#ifndef hfpd_newton_amg_solver_h
+#define hfpd_newton_amg_solver_h
+
+#include <deal.II/base/index_set.h>
+#include <deal.II/lac/trilinos_precondition.h>
+#include <deal.II/lac/trilinos_sparse_matrix.h>
+#include <deal.II/lac/trilinos_vector.h>
+
+#include <hfpd/peridynamics/quasi_static_solver.h>
+
+#include <memory>
+#include <vector>
+
+namespace hfpd
+{
+  using namespace dealii;
+
+  /// The tangent K = -dF/du couples nodes up to 2 delta apart (the
+  /// dilatation of each neighbour). It is assembled into a Trilinos matrix
+  /// on the displacement DoFs dim g + d (g the node's Q1 DoF index: the Q1
+  /// vector field with its components interleaved), with identity rows and
+  /// zero columns at the frozen components, and solved by CG with ML
+  /// smoothed aggregation given the rigid-body modes (translations and
+  /// rotations), as physics.md section 3 says. The pattern is built once
+  /// (broken bonds included); values and the multigrid hierarchy are
+  /// rebuilt only when bonds break.
+  template <int dim>
+  class NewtonAmgSolver
+  {
+  public:
+    explicit NewtonAmgSolver(QuasiStaticSolver<dim> &problem);
+
+    struct Result
+    {
+      unsigned int iterations        = 0;
+      unsigned int linear_iterations = 0;
+      double       residual          = 0;
+    };
+
+    /// Newton steps from @p u until |r| <= tolerance * @p scale.
+    Result
+    solve(std::vector<double> &u,
+          const double         scale,
+          const unsigned int   step,
+          const double         t);
+
+    /// Bytes held by the matrix and the multigrid hierarchy on this rank.
+    std::size_t
+    memory_consumption() const;
+
+  private:
+    void
+    make_pattern();
+    void
+    assemble();
+    void
+    build_preconditioner();
+
+    QuasiStaticSolver<dim>                            &problem;
+    IndexSet                                           owned_dofs;
+    TrilinosWrappers::SparseMatrix                     matrix;
+    std::unique_ptr<TrilinosWrappers::PreconditionAMG> amg;
+    std::vector<double>                                null_space;
+    bool                                               has_pattern = false;
+  };
+} // namespace hfpd
+
+#endif

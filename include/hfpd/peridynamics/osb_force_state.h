@@ -1,0 +1,98 @@
+// hfpd: the ordinary state-based PD force state, linearised (small
+// displacements, Sarego et al. 2016), in plane strain and in 3D.
+//
+// With xi = x_j - x_i, eta = u_j - u_i, w V_j the bond's weighted volume
+// and mu_ij = 1 for an intact bond (0 for a broken one):
+//   m_i     = sum_j w V_j |xi|^2                      (all bonds, reference)
+//   theta_i = (d/m_i) sum_j mu_ij w V_j xi . eta      (d = 2 or 3)
+//   t_ij    = mu_ij (w/m_i) [c theta_i |xi| + b e_ij], e_ij = xi . eta/|xi|
+// where plane strain (physics.md section 2, the paper's Eq. 1.13_1 with its
+// e^d = e - theta |xi|/3 written out) has b = 8 mu, c = 2 (lambda - mu), and
+// 3D (Eq. 1.13) b = 15 mu, c = 3 kappa - 5 mu. The nodal force is
+//   F_i = V_i sum_j (t_ij + t_ji) xi/|xi| V_j,
+// and the pore-pressure state (Eq. 1.17 with erratum E3: d alpha, not
+// 3 alpha, in plane strain) acts on all bonds, broken or not:
+//   F^p_i = -d V_i sum_j w V_j (alpha p_i/m_i + alpha p_j/m_j) xi,
+// which is -alpha grad p for a smooth p and zero for a uniform one.
+// A uniform strain gives the collapsed stress lambda tr(eps) I + 2 mu eps.
+#ifndef hfpd_osb_force_state_h
+#define hfpd_osb_force_state_h
+
+#include <deal.II/base/symmetric_tensor.h>
+
+#include <hfpd/peridynamics/peridynamic_solid.h>
+
+#include <vector>
+
+namespace hfpd
+{
+  using namespace dealii;
+
+  template <int dim>
+  class OsbForceState
+  {
+  public:
+    /// Weighted volumes from each node's own (full, reference) family.
+    OsbForceState(const PeridynamicSolid<dim> &solid,
+                  const double                 youngs_modulus,
+                  const double                 poissons_ratio);
+
+    /// Dilatation theta of the nodes with families, from @p u (dim values
+    /// per local node, halo filled).
+    void
+    dilatation(const std::vector<double> &u, std::vector<double> &theta) const;
+
+    /// Nodal internal force F_i (dim per owned node) from @p u and the
+    /// dilatation of dilatation(u).
+    void
+    internal_force(const std::vector<double> &u,
+                   const std::vector<double> &theta,
+                   std::vector<double>       &force) const;
+
+    /// Add the pore-pressure force to @p force, from alpha p at every node
+    /// with a family (@p alpha_p, halo filled).
+    void
+    add_pore_pressure_force(const std::vector<double> &alpha_p,
+                            std::vector<double>       &force) const;
+
+    /// Row i of the tangent K = -dF/du (owned i): the local column nodes
+    /// and their dim x dim blocks (row-major), both resized by the call.
+    /// Thread-safe with one @p slot vector (n_local_nodes entries of -1)
+    /// per thread.
+    void
+    tangent_row(const std::size_t          i,
+                std::vector<std::int32_t> &columns,
+                std::vector<double>       &blocks,
+                std::vector<std::int32_t> &slot) const;
+
+    /// Local nodes coupled to node i by the tangent (within 2 delta,
+    /// counting broken bonds, so that the pattern never changes).
+    void
+    tangent_pattern(const std::size_t          i,
+                    std::vector<std::int32_t> &columns,
+                    std::vector<std::int32_t> &slot) const;
+
+    /// Collapsed (Cauchy) stress of owned node i, sum_j t_ij xi (x) xi/|xi|
+    /// V_j: plane-strain or 3D Hooke's law for a uniform strain.
+    SymmetricTensor<2, dim>
+    collapsed_stress(const std::size_t          i,
+                     const std::vector<double> &u,
+                     const std::vector<double> &theta) const;
+
+    /// Weighted volume of node i.
+    double
+    weighted_volume(const std::size_t i) const
+    {
+      return m[i];
+    }
+
+    /// The constants b and c of the force state, and d.
+    const double b, c, d;
+
+  private:
+    const PeridynamicSolid<dim> &solid;
+    std::vector<double>          m;
+  };
+} // namespace hfpd
+
+#endif

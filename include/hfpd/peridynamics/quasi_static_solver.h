@@ -1,0 +1,160 @@
+// hfpd: the quasi-static equilibrium of the peridynamic solid under its
+// boundary conditions, body force and pore pressure, with bond breaking.
+#ifndef hfpd_quasi_static_solver_h
+#define hfpd_quasi_static_solver_h
+
+#include <deal.II/base/timer.h>
+#include <deal.II/lac/trilinos_vector.h>
+
+#include <hfpd/parameters.h>
+#include <hfpd/peridynamics/osb_force_state.h>
+#include <hfpd/peridynamics/peridynamic_solid.h>
+#include <hfpd/peridynamics/solid_boundary_conditions.h>
+
+#include <memory>
+#include <vector>
+
+namespace hfpd
+{
+  using namespace dealii;
+
+  template <int dim>
+  class NewtonAmgSolver;
+  template <int dim>
+  class AdrSolver;
+
+  /// Solves r(u) = F_int(u) + F_p + F_body + F_traction = 0 for the free
+  /// displacement components, then breaks the bonds stretched beyond s_c
+  /// and solves again until none breaks (the cascade). Residuals are nodal
+  /// forces [N per unit thickness in 2D]; a solve has converged when
+  /// |r| <= tolerance |r_0|, r_0 the residual of the prescribed values alone.
+  ///
+  /// Nodes that no longer reach a prescribed node through intact bonds
+  /// (a fully detached node, or a free fragment) have no quasi-static
+  /// equilibrium position: they are frozen where they are (their rows
+  /// become identity rows) and counted, so that no solver sees a singular
+  /// system.
+  template <int dim>
+  class QuasiStaticSolver
+  {
+  public:
+    QuasiStaticSolver(PeridynamicSolid<dim> &solid, const Parameters &prm);
+    ~QuasiStaticSolver();
+
+    struct Report
+    {
+      unsigned int            solves            = 0; // one per cascade round
+      unsigned int            iterations        = 0; // Newton or ADR, summed
+      unsigned int            linear_iterations = 0; // CG, summed
+      types::global_dof_index bonds_broken      = 0;
+      types::global_dof_index frozen_nodes      = 0;
+      bool                    cascade_capped    = false;
+      double                  residual          = 0; // |r|/|r_0| at the end
+    };
+
+    /// Set the pore pressure from the Darcy solution (a ghosted Q1 vector
+    /// whose DoF indices are the node indices); alpha is the Biot
+    /// coefficient of the skeleton.
+    void
+    set_pore_pressure(const TrilinosWrappers::MPI::Vector &pressure,
+                      const double                         alpha);
+
+    /// Set alpha p directly (one value per owned node).
+    void
+    set_alpha_p(const std::vector<double> &alpha_p_owned);
+
+    /// Equilibrium at time @p t with the cascade. Throws NumericalError if a
+    /// solver fails, naming @p step and @p t.
+    Report
+    solve(const unsigned int step, const double t);
+
+    /// Equilibrium at time @p t without breaking bonds.
+    Report
+    solve_without_breaking(const unsigned int step, const double t);
+
+    /// Displacement of the local nodes (dim per node, halo filled).
+    const std::vector<double> &
+    displacement() const
+    {
+      return u;
+    }
+    std::vector<double> &
+    displacement()
+    {
+      return u;
+    }
+
+    /// Residual at @p u_trial into @p r (dim per owned node, 0 at frozen
+    /// components); returns |r| over all ranks.
+    double
+    residual(const std::vector<double> &u_trial, std::vector<double> &r) const;
+
+    /// Frozen components (prescribed, or on a detached node), dim per local
+    /// node.
+    const std::vector<bool> &
+    frozen() const
+    {
+      return is_frozen;
+    }
+
+    /// Copy the owned entries of @p owned_values (dim per owned node) into
+    /// @p values and fill its halo.
+    void
+    set_owned(std::vector<double> &values) const;
+
+    const OsbForceState<dim> &
+    force_state() const
+    {
+      return forces;
+    }
+    const PeridynamicSolid<dim> &
+    peridynamic_solid() const
+    {
+      return solid;
+    }
+    const Parameters &
+    parameters() const
+    {
+      return prm;
+    }
+    double
+    critical_stretch() const
+    {
+      return s_c;
+    }
+
+    /// The tangent changed (bonds broke): preconditioners must be rebuilt.
+    bool tangent_changed = true;
+
+    /// Optional timer ("solid: ..." sections).
+    TimerOutput *timer = nullptr;
+
+  private:
+    Report
+    solve_once(const unsigned int step, const double t);
+    /// Mark the components to freeze: prescribed ones and those of nodes
+    /// cut off from every prescribed node.
+    void
+    update_frozen();
+
+    PeridynamicSolid<dim>                 &solid;
+    const Parameters                      &prm;
+    OsbForceState<dim>                     forces;
+    SolidBoundaryConditions<dim>           bcs;
+    double                                 s_c;
+    std::vector<double>                    u, alpha_p, external;
+    std::vector<bool>                      is_frozen;
+    types::global_dof_index                n_frozen_nodes = 0;
+    std::unique_ptr<NewtonAmgSolver<dim>>  newton;
+    std::unique_ptr<AdrSolver<dim>>        adr;
+  };
+
+  /// Critical stretch from the fracture energy (erratum E1: the factor pi).
+  double
+  critical_stretch_from_fracture_energy(const int    dim,
+                                        const double fracture_energy,
+                                        const double youngs_modulus,
+                                        const double horizon);
+} // namespace hfpd
+
+#endif

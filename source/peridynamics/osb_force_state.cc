@@ -1,0 +1,308 @@
+#include <deal.II/base/parallel.h>
+
+#include <hfpd/peridynamics/osb_force_state.h>
+
+namespace hfpd
+{
+  namespace
+  {
+    double
+    shear_modulus(const double E, const double nu)
+    {
+      return E / (2 * (1 + nu));
+    }
+
+    // c of the force state: 2 (lambda - mu) in plane strain, 3 kappa - 5 mu
+    // in 3D, with lambda and kappa of the 3D material.
+    double
+    dilatation_coefficient(const int dim, const double E, const double nu)
+    {
+      const double mu = shear_modulus(E, nu);
+      if (dim == 2)
+        return 2 * (E * nu / ((1 + nu) * (1 - 2 * nu)) - mu);
+      return E / (1 - 2 * nu) - 5 * mu;
+    }
+  } // namespace
+
+  template <int dim>
+  OsbForceState<dim>::OsbForceState(const PeridynamicSolid<dim> &solid,
+                                    const double                 E,
+                                    const double                 nu)
+    : b((dim == 2 ? 8 : 15) * shear_modulus(E, nu))
+    , c(dilatation_coefficient(dim, E, nu))
+    , d(dim)
+    , solid(solid)
+  {
+    const auto &bonds = solid.families();
+    m.assign(solid.n_family_nodes(), 0.);
+    for (std::size_t i = 0; i < m.size(); ++i)
+      for (auto k = bonds.offsets[i]; k < bonds.offsets[i + 1]; ++k)
+        m[i] += bonds.weighted_volume[k] * bonds.length[k] * bonds.length[k];
+  }
+
+  // The bond loops stream through the CSR arrays in node order; the
+  // neighbours' positions and displacements are close by in memory
+  // because the nodes are in cell (z-curve) order.
+  template <int dim>
+  void
+  OsbForceState<dim>::dilatation(const std::vector<double> &u,
+                                 std::vector<double>       &theta) const
+  {
+    const auto &bonds = solid.families();
+    const auto &x     = solid.position;
+    theta.resize(solid.n_family_nodes());
+    parallel::apply_to_subranges(
+      0,
+      theta.size(),
+      [&](const std::size_t begin, const std::size_t end) {
+        for (std::size_t i = begin; i < end; ++i)
+          {
+            double sum = 0;
+            for (auto k = bonds.offsets[i]; k < bonds.offsets[i + 1]; ++k)
+              {
+                if (bonds.broken[k])
+                  continue;
+                const std::size_t j      = bonds.neighbour[k];
+                double            xi_eta = 0;
+                for (unsigned int e = 0; e < dim; ++e)
+                  xi_eta += (x[j][e] - x[i][e]) * (u[dim * j + e] - u[dim * i + e]);
+                sum += bonds.weighted_volume[k] * xi_eta;
+              }
+            theta[i] = (m[i] > 0) ? d * sum / m[i] : 0.;
+          }
+      },
+      2000);
+  }
+
+  template <int dim>
+  void
+  OsbForceState<dim>::internal_force(const std::vector<double> &u,
+                                     const std::vector<double> &theta,
+                                     std::vector<double>       &force) const
+  {
+    const auto       &bonds   = solid.families();
+    const auto       &x       = solid.position;
+    const auto       &V       = solid.volume;
+    const std::size_t n_owned = solid.n_owned_nodes();
+    force.assign(dim * n_owned, 0.);
+    parallel::apply_to_subranges(
+      0,
+      n_owned,
+      [&](const std::size_t begin, const std::size_t end) {
+        for (std::size_t i = begin; i < end; ++i)
+          {
+            const double inv_mi     = 1. / m[i];
+            const double theta_m_i  = theta[i] * inv_mi;
+            double       f[dim]     = {};
+            for (auto k = bonds.offsets[i]; k < bonds.offsets[i + 1]; ++k)
+              {
+                if (bonds.broken[k])
+                  continue;
+                const std::size_t j = bonds.neighbour[k];
+                double            xi[dim], xi_eta = 0, xi_xi = 0;
+                for (unsigned int e = 0; e < dim; ++e)
+                  {
+                    xi[e] = x[j][e] - x[i][e];
+                    xi_eta += xi[e] * (u[dim * j + e] - u[dim * i + e]);
+                    xi_xi += xi[e] * xi[e];
+                  }
+                const double inv_mj = 1. / m[j];
+                const double s =
+                  bonds.weighted_volume[k] *
+                  (b * (inv_mi + inv_mj) * xi_eta / xi_xi +
+                   c * (theta_m_i + theta[j] * inv_mj));
+                for (unsigned int e = 0; e < dim; ++e)
+                  f[e] += s * xi[e];
+              }
+            for (unsigned int e = 0; e < dim; ++e)
+              force[dim * i + e] = V[i] * f[e];
+          }
+      },
+      2000);
+  }
+
+  template <int dim>
+  void
+  OsbForceState<dim>::add_pore_pressure_force(
+    const std::vector<double> &alpha_p,
+    std::vector<double>       &force) const
+  {
+    const auto       &bonds   = solid.families();
+    const auto       &x       = solid.position;
+    const auto       &V       = solid.volume;
+    const std::size_t n_owned = solid.n_owned_nodes();
+    parallel::apply_to_subranges(
+      0,
+      n_owned,
+      [&](const std::size_t begin, const std::size_t end) {
+        for (std::size_t i = begin; i < end; ++i)
+          {
+            const double q_i    = alpha_p[i] / m[i];
+            double       f[dim] = {};
+            // All bonds, broken or not (physics.md section 1).
+            for (auto k = bonds.offsets[i]; k < bonds.offsets[i + 1]; ++k)
+              {
+                const std::size_t j = bonds.neighbour[k];
+                const double      s =
+                  bonds.weighted_volume[k] * (q_i + alpha_p[j] / m[j]);
+                for (unsigned int e = 0; e < dim; ++e)
+                  f[e] += s * (x[j][e] - x[i][e]);
+              }
+            for (unsigned int e = 0; e < dim; ++e)
+              force[dim * i + e] -= d * V[i] * f[e];
+          }
+      },
+      2000);
+  }
+
+  template <int dim>
+  void
+  OsbForceState<dim>::tangent_pattern(const std::size_t          i,
+                                      std::vector<std::int32_t> &columns,
+                                      std::vector<std::int32_t> &slot) const
+  {
+    const auto &bonds = solid.families();
+    columns.clear();
+    const auto add = [&](const std::int32_t k) {
+      if (slot[k] < 0)
+        {
+          slot[k] = columns.size();
+          columns.push_back(k);
+        }
+    };
+    add(i);
+    for (auto a = bonds.offsets[i]; a < bonds.offsets[i + 1]; ++a)
+      {
+        const std::size_t j = bonds.neighbour[a];
+        add(j);
+        for (auto b2 = bonds.offsets[j]; b2 < bonds.offsets[j + 1]; ++b2)
+          add(bonds.neighbour[b2]);
+      }
+    for (const auto k : columns)
+      slot[k] = -1;
+  }
+
+  // K = -dF/du. With the bond part B_ij = V_i w V_j b (1/m_i + 1/m_j)
+  // xi (x) xi/|xi|^2 and F^theta_i = sum_n v_in theta_n, where
+  // v_ii = V_i c g_i/m_i (g_i = sum_j mu_ij w V_j xi_ij),
+  // v_ij = V_i c mu_ij w V_j xi_ij/m_j, and the dilatation's gradient
+  // d theta_n/d u_k = (d/m_n) mu_nk w V_k xi_nk, d theta_n/d u_n =
+  // -(d/m_n) g_n: K_ij -= B_ij, K_ii += B_ij, K_ik -= v_in (x) dtheta_n/du_k.
+  template <int dim>
+  void
+  OsbForceState<dim>::tangent_row(const std::size_t          i,
+                                  std::vector<std::int32_t> &columns,
+                                  std::vector<double>       &blocks,
+                                  std::vector<std::int32_t> &slot) const
+  {
+    const auto   &bonds = solid.families();
+    const auto   &x     = solid.position;
+    const double  Vi    = solid.volume[i];
+    constexpr int bs    = dim * dim;
+    columns.clear();
+    blocks.clear();
+    const auto block = [&](const std::int32_t k) -> double * {
+      if (slot[k] < 0)
+        {
+          slot[k] = columns.size();
+          columns.push_back(k);
+          blocks.resize(blocks.size() + bs, 0.);
+        }
+      return blocks.data() + bs * slot[k];
+    };
+    // K_ik -= v (x) grad theta_n(k), over the family of n.
+    const auto subtract_dilatation = [&](const std::size_t n,
+                                         const double (&v)[dim]) {
+      double     g[dim] = {};
+      const double f    = d / m[n];
+      for (auto a = bonds.offsets[n]; a < bonds.offsets[n + 1]; ++a)
+        {
+          if (bonds.broken[a])
+            continue;
+          const std::size_t k  = bonds.neighbour[a];
+          const double      wv = bonds.weighted_volume[a];
+          double           *K  = block(k);
+          for (unsigned int e = 0; e < dim; ++e)
+            {
+              const double xi_e = x[k][e] - x[n][e];
+              g[e] += wv * xi_e;
+              for (unsigned int r = 0; r < dim; ++r)
+                K[r * dim + e] -= v[r] * f * wv * xi_e;
+            }
+        }
+      double *K = block(n);
+      for (unsigned int r = 0; r < dim; ++r)
+        for (unsigned int e = 0; e < dim; ++e)
+          K[r * dim + e] += v[r] * f * g[e];
+    };
+
+    block(i);
+    double g_i[dim] = {};
+    for (auto a = bonds.offsets[i]; a < bonds.offsets[i + 1]; ++a)
+      {
+        if (bonds.broken[a])
+          continue;
+        const std::size_t j  = bonds.neighbour[a];
+        const double      wv = bonds.weighted_volume[a];
+        double            xi[dim], xi_xi = 0;
+        for (unsigned int e = 0; e < dim; ++e)
+          {
+            xi[e] = x[j][e] - x[i][e];
+            xi_xi += xi[e] * xi[e];
+            g_i[e] += wv * xi[e];
+          }
+        const double s = Vi * wv * b * (1. / m[i] + 1. / m[j]) / xi_xi;
+        double      *Kj = block(j);
+        double      *Ki = block(i);
+        for (unsigned int r = 0; r < dim; ++r)
+          for (unsigned int e = 0; e < dim; ++e)
+            {
+              Kj[r * dim + e] -= s * xi[r] * xi[e];
+              Ki[r * dim + e] += s * xi[r] * xi[e];
+            }
+        double v[dim];
+        for (unsigned int e = 0; e < dim; ++e)
+          v[e] = Vi * c * wv * xi[e] / m[j];
+        subtract_dilatation(j, v);
+      }
+    double v[dim];
+    for (unsigned int e = 0; e < dim; ++e)
+      v[e] = Vi * c * g_i[e] / m[i];
+    subtract_dilatation(i, v);
+    for (const auto k : columns)
+      slot[k] = -1;
+  }
+
+  template <int dim>
+  SymmetricTensor<2, dim>
+  OsbForceState<dim>::collapsed_stress(const std::size_t          i,
+                                       const std::vector<double> &u,
+                                       const std::vector<double> &theta) const
+  {
+    const auto             &bonds = solid.families();
+    const auto             &x     = solid.position;
+    SymmetricTensor<2, dim> sigma;
+    for (auto k = bonds.offsets[i]; k < bonds.offsets[i + 1]; ++k)
+      {
+        if (bonds.broken[k])
+          continue;
+        const std::size_t j = bonds.neighbour[k];
+        Tensor<1, dim>    xi;
+        double            xi_eta = 0;
+        for (unsigned int e = 0; e < dim; ++e)
+          {
+            xi[e] = x[j][e] - x[i][e];
+            xi_eta += xi[e] * (u[dim * j + e] - u[dim * i + e]);
+          }
+        // t_ij |xi| = (w/m_i) [c theta |xi|^2 + b xi.eta]; times xi (x) xi
+        // /|xi|^2 and V_j.
+        const double s = bonds.weighted_volume[k] / m[i] *
+                         (c * theta[i] + b * xi_eta / xi.norm_square());
+        sigma += s * symmetrize(outer_product(xi, xi));
+      }
+    return sigma;
+  }
+
+  template class OsbForceState<2>;
+  template class OsbForceState<3>;
+} // namespace hfpd

@@ -1,0 +1,248 @@
+#include <hfpd/errors.h>
+#include <hfpd/peridynamics/adr_solver.h>
+#include <hfpd/peridynamics/newton_amg_solver.h>
+#include <hfpd/peridynamics/quasi_static_solver.h>
+
+#include <cmath>
+
+namespace hfpd
+{
+  double
+  critical_stretch_from_fracture_energy(const int    dim,
+                                        const double Gc,
+                                        const double E,
+                                        const double delta)
+  {
+    return dim == 2 ? std::sqrt(5 * numbers::PI * Gc / (12 * E * delta)) :
+                      std::sqrt(5 * Gc / (6 * E * delta));
+  }
+
+  template <int dim>
+  QuasiStaticSolver<dim>::QuasiStaticSolver(PeridynamicSolid<dim> &solid,
+                                            const Parameters      &prm)
+    : solid(solid)
+    , prm(prm)
+    , forces(solid, prm.material.youngs_modulus, prm.material.poissons_ratio)
+    , bcs(solid)
+    , s_c(prm.solid.critical_stretch > 0 ?
+            prm.solid.critical_stretch :
+            critical_stretch_from_fracture_energy(dim,
+                                                  prm.material.fracture_energy,
+                                                  prm.material.youngs_modulus,
+                                                  solid.scene_of().horizon))
+  {
+    u.assign(dim * solid.n_local_nodes(), 0.);
+    alpha_p.assign(solid.n_local_nodes(), 0.);
+    if (prm.solid.solver == "adr")
+      adr = std::make_unique<AdrSolver<dim>>(*this);
+    else
+      newton = std::make_unique<NewtonAmgSolver<dim>>(*this);
+    update_frozen();
+  }
+
+  template <int dim>
+  QuasiStaticSolver<dim>::~QuasiStaticSolver() = default;
+
+  template <int dim>
+  void
+  QuasiStaticSolver<dim>::set_owned(std::vector<double> &values) const
+  {
+    solid.halo_exchange().update(values, dim);
+  }
+
+  template <int dim>
+  void
+  QuasiStaticSolver<dim>::set_pore_pressure(
+    const TrilinosWrappers::MPI::Vector &pressure,
+    const double                         alpha)
+  {
+    std::vector<double> owned(solid.n_owned_nodes());
+    for (std::size_t i = 0; i < owned.size(); ++i)
+      owned[i] = alpha * pressure[solid.global_index[i]];
+    set_alpha_p(owned);
+  }
+
+  template <int dim>
+  void
+  QuasiStaticSolver<dim>::set_alpha_p(const std::vector<double> &owned)
+  {
+    std::copy(owned.begin(), owned.end(), alpha_p.begin());
+    solid.halo_exchange().update(alpha_p, 1);
+  }
+
+  template <int dim>
+  double
+  QuasiStaticSolver<dim>::residual(const std::vector<double> &u_trial,
+                                   std::vector<double>       &r) const
+  {
+    std::vector<double> theta;
+    forces.dilatation(u_trial, theta);
+    forces.internal_force(u_trial, theta, r);
+    double norm2 = 0;
+    for (std::size_t k = 0; k < r.size(); ++k)
+      {
+        r[k] = is_frozen[k] ? 0. : r[k] + external[k];
+        norm2 += r[k] * r[k];
+      }
+    return std::sqrt(Utilities::MPI::sum(norm2, solid.communicator()));
+  }
+
+  // Anchoring spreads from the prescribed nodes through intact bonds: a
+  // breadth-first search on this rank, then the owners' flags go to the
+  // halo copies, until no rank finds another anchored node.
+  template <int dim>
+  void
+  QuasiStaticSolver<dim>::update_frozen()
+  {
+    const auto       &bonds    = solid.families();
+    const std::size_t n_local  = solid.n_local_nodes();
+    const std::size_t n_family = solid.n_family_nodes();
+    const std::size_t n_owned  = solid.n_owned_nodes();
+    std::vector<double> anchored(n_local, 0.);
+    for (std::size_t i = 0; i < n_local; ++i)
+      for (unsigned int d = 0; d < dim; ++d)
+        if (bcs.constrained[dim * i + d])
+          anchored[i] = 1;
+    types::global_dof_index n_anchored = 0, previous = 0;
+    do
+      {
+        previous = n_anchored;
+        std::vector<std::size_t> queue;
+        for (std::size_t i = 0; i < n_family; ++i)
+          if (anchored[i] > 0)
+            queue.push_back(i);
+        while (!queue.empty())
+          {
+            const std::size_t i = queue.back();
+            queue.pop_back();
+            for (auto k = bonds.offsets[i]; k < bonds.offsets[i + 1]; ++k)
+              {
+                const std::size_t j = bonds.neighbour[k];
+                if (bonds.broken[k] || anchored[j] > 0)
+                  continue;
+                anchored[j] = 1;
+                if (j < n_family)
+                  queue.push_back(j);
+              }
+          }
+        const std::vector<double> found(anchored.begin() + n_owned,
+                                        anchored.end());
+        solid.halo_exchange().update(anchored, 1);
+        for (std::size_t h = 0; h < found.size(); ++h)
+          anchored[n_owned + h] = std::max(anchored[n_owned + h], found[h]);
+        n_anchored = Utilities::MPI::sum<types::global_dof_index>(
+          std::count(anchored.begin(), anchored.begin() + n_owned, 1.),
+          solid.communicator());
+      }
+    while (n_anchored != previous);
+
+    is_frozen.assign(dim * n_local, false);
+    std::size_t n_detached = 0;
+    for (std::size_t i = 0; i < n_local; ++i)
+      {
+        for (unsigned int d = 0; d < dim; ++d)
+          is_frozen[dim * i + d] =
+            bcs.constrained[dim * i + d] || anchored[i] == 0;
+        n_detached += (i < n_owned && anchored[i] == 0);
+      }
+    n_frozen_nodes = Utilities::MPI::sum<types::global_dof_index>(
+      n_detached, solid.communicator());
+  }
+
+  template <int dim>
+  typename QuasiStaticSolver<dim>::Report
+  QuasiStaticSolver<dim>::solve_once(const unsigned int step, const double t)
+  {
+    bcs.update(t);
+    for (std::size_t k = 0; k < u.size(); ++k)
+      if (bcs.constrained[k])
+        u[k] = bcs.value[k];
+
+    // The loads that do not depend on u.
+    const std::size_t n_owned = solid.n_owned_nodes();
+    external.assign(dim * n_owned, 0.);
+    forces.add_pore_pressure_force(alpha_p, external);
+    const Point<dim> &body = solid.scene_of().body_force;
+    for (std::size_t i = 0; i < n_owned; ++i)
+      for (unsigned int d = 0; d < dim; ++d)
+        external[dim * i + d] +=
+          solid.volume[i] * body[d] + bcs.traction_force[dim * i + d];
+
+    // The load to carry: the residual of the prescribed values alone.
+    std::vector<double> r, u_prescribed(u.size(), 0.);
+    for (std::size_t k = 0; k < u.size(); ++k)
+      if (bcs.constrained[k])
+        u_prescribed[k] = u[k];
+    const double scale = residual(u_prescribed, r);
+    Report       report;
+    report.solves = 1;
+    if (!(scale > 0))
+      {
+        if (!std::isfinite(scale))
+          throw NumericalError("solid, step " + std::to_string(step) +
+                               ", t = " + std::to_string(t) +
+                               ": the load is not finite (pore pressure, "
+                               "body force or prescribed values).");
+        u = u_prescribed; // nothing loads the solid
+        return report;
+      }
+    if (newton)
+      {
+        const auto result = newton->solve(u, scale, step, t);
+        report.iterations        = result.iterations;
+        report.linear_iterations = result.linear_iterations;
+        report.residual          = result.residual / scale;
+      }
+    else
+      {
+        const auto result = adr->solve(u, scale, step, t);
+        report.iterations = result.iterations;
+        report.residual   = result.residual / scale;
+      }
+    tangent_changed = false;
+    return report;
+  }
+
+  template <int dim>
+  typename QuasiStaticSolver<dim>::Report
+  QuasiStaticSolver<dim>::solve_without_breaking(const unsigned int step,
+                                                 const double       t)
+  {
+    Report report       = solve_once(step, t);
+    report.frozen_nodes = n_frozen_nodes;
+    return report;
+  }
+
+  template <int dim>
+  typename QuasiStaticSolver<dim>::Report
+  QuasiStaticSolver<dim>::solve(const unsigned int step, const double t)
+  {
+    Report total;
+    for (unsigned int round = 0;; ++round)
+      {
+        const Report once = solve_once(step, t);
+        total.solves += once.solves;
+        total.iterations += once.iterations;
+        total.linear_iterations += once.linear_iterations;
+        total.residual = once.residual;
+        const auto broken = solid.break_bonds(u, s_c);
+        total.bonds_broken += broken;
+        if (broken == 0)
+          break;
+        tangent_changed = true;
+        update_frozen();
+        if (round + 1 >= prm.solid.max_cascade_rounds)
+          {
+            total.cascade_capped = true;
+            break;
+          }
+      }
+    if (total.bonds_broken > 0)
+      solid.update_damage();
+    total.frozen_nodes = n_frozen_nodes;
+    return total;
+  }
+
+  template class QuasiStaticSolver<2>;
+  template class QuasiStaticSolver<3>;
+} // namespace hfpd

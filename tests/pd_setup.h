@@ -1,0 +1,51 @@
+// hfpd tests: a PD scene from .prm text (mesh, Q1 node DoFs, PD nodes with
+// the mechanics halo), shared by the solid tests.
+#ifndef hfpd_tests_pd_setup_h
+#define hfpd_tests_pd_setup_h
+
+#include <deal.II/distributed/tria.h>
+#include <deal.II/dofs/dof_handler.h>
+#include <deal.II/fe/fe_q.h>
+
+#include <hfpd/peridynamics/peridynamic_solid.h>
+#include <hfpd/scene.h>
+
+#include "tests.h"
+
+template <int dim>
+struct PdSetup
+{
+  explicit PdSetup(const std::string &prm_text)
+    : prm(parameters_from(prm_text))
+    , scene(prm)
+    , tria(MPI_COMM_WORLD)
+    , fe(1)
+    , dofs(tria)
+  {
+    scene.create_mesh(tria);
+    dofs.distribute_dofs(fe);
+    solid = std::make_unique<hfpd::PeridynamicSolid<dim>>(scene,
+                                                          dofs,
+                                                          MPI_COMM_WORLD);
+    solid->setup(true);
+  }
+
+  /// Local index of the owned node at @p p, or -1 if another rank owns it.
+  long
+  owned_node_at(const dealii::Point<dim> &p) const
+  {
+    for (std::size_t i = 0; i < solid->n_owned_nodes(); ++i)
+      if (solid->position[i].distance(p) < 1e-9)
+        return i;
+    return -1;
+  }
+
+  hfpd::Parameters                              prm;
+  hfpd::Scene<dim>                              scene;
+  dealii::parallel::distributed::Triangulation<dim> tria;
+  dealii::FE_Q<dim>                             fe;
+  dealii::DoFHandler<dim>                       dofs;
+  std::unique_ptr<hfpd::PeridynamicSolid<dim>>  solid;
+};
+
+#endif
