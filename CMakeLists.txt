@@ -41,3 +41,4 @@ deal_ii_setup_target(hfpd)
 
 enable_testing()
 add_subdirectory(tests)
+add_subdirectory(benchmarks)

@@ -68,16 +68,22 @@ namespace hfpd
     scene.create_mesh(tria);
     flow.attach_timer(timer);
     flow.setup();
-    if (scene.has_cracks())
+    const bool mechanics = prm.scene.kind != "flow only";
+    if (scene.has_cracks() || mechanics)
       {
         solid = std::make_unique<PeridynamicSolid<dim>>(scene,
                                                         flow.dof_handler(),
                                                         comm);
-        solid->setup();
+        solid->setup(mechanics);
         node_damage.reinit(flow.dof_handler().locally_owned_dofs(),
                            flow.locally_relevant_dofs(),
                            comm);
         update_damage_field();
+      }
+    if (mechanics)
+      {
+        quasi_static = std::make_unique<QuasiStaticSolver<dim>>(*solid, prm);
+        quasi_static->timer = &timer;
       }
     properties_changed =
       coupling.update(flow.dof_handler(), solid ? &node_damage : nullptr);
@@ -119,6 +125,14 @@ namespace hfpd
   {
     if (prm.verification.exact_solution == "none")
       return;
+    if (prm.verification.exact_solution == "sneddon")
+      {
+        if (prm.scene.kind != "pressure driven")
+          throw InputError("entry 'Verification/Exact solution' = 'sneddon' "
+                           "needs 'Scene/Kind' = pressure driven.");
+        sneddon = std::make_unique<SneddonOpening<dim>>(scene, prm);
+        return;
+      }
     if (scene.initial_cracks.empty())
       throw InputError("entry 'Verification/Exact solution' = 'single crack "
                        "diffusion' needs an initial crack ('Cracks/Initial "
@@ -175,9 +189,14 @@ namespace hfpd
     MPI_Barrier(comm);
 
     statistics.open(output_dir + "/statistics.csv",
-                    "step,time,dt,linear_iterations,p_min,p_max,"
-                    "injected_volume,boundary_inflow_volume,stored_volume,"
-                    "mass_balance_error",
+                    std::string("step,time,dt,linear_iterations,p_min,p_max,"
+                                "injected_volume,boundary_inflow_volume,"
+                                "stored_volume,mass_balance_error") +
+                      (quasi_static ?
+                         ",crack_pressure,solid_solves,solid_iterations,"
+                         "solid_cg_iterations,bonds_broken,frozen_nodes,"
+                         "fracture_zone_x_min,fracture_zone_x_max" :
+                         ""),
                     root);
     std::string header = "time";
     for (const auto &p : scene.probes)
@@ -190,7 +209,7 @@ namespace hfpd
         header += s.str();
       }
     probes.open(output_dir + "/probes.csv", header, root);
-    if (verification_evaluator)
+    if (prm.verification.exact_solution != "none")
       verification.open(output_dir + "/verification.csv",
                         dim == 2 ?
                           "quantity,x,y,t,computed,reference,abs_error" :
@@ -211,6 +230,28 @@ namespace hfpd
     data_out.add_data_vector(flow.pressure(), "pressure");
     if (solid)
       data_out.add_data_vector(node_damage, "node_damage");
+    // The displacement as dim scalar Q1 fields u_x, u_y(, u_z) (the nodes'
+    // DoF indices are the scalar Q1 ones).
+    std::vector<TrilinosWrappers::MPI::Vector> displacement;
+    if (quasi_static)
+      {
+        const auto &u = quasi_static->displacement();
+        for (unsigned int d = 0; d < dim; ++d)
+          {
+            TrilinosWrappers::MPI::Vector owned(
+              flow.dof_handler().locally_owned_dofs(), comm);
+            for (std::size_t i = 0; i < solid->n_owned_nodes(); ++i)
+              owned[solid->global_index[i]] = u[dim * i + d];
+            owned.compress(VectorOperation::insert);
+            displacement.emplace_back(flow.dof_handler().locally_owned_dofs(),
+                                      flow.locally_relevant_dofs(),
+                                      comm);
+            displacement.back() = owned;
+          }
+        for (unsigned int d = 0; d < dim; ++d)
+          data_out.add_data_vector(displacement[d],
+                                   std::string("u_") + "xyz"[d]);
+      }
     Vector<float> zone(tria.n_active_cells()), permeability(zone.size()),
       damage(zone.size()), rank(zone.size());
     for (const auto &cell : tria.active_cell_iterators())
@@ -245,7 +286,15 @@ namespace hfpd
     if (solid)
       {
         Particles::DataOut<dim> particles_out;
-        particles_out.build_patches(solid->particles(), {"damage"});
+        std::vector<std::string> names(1 + dim, "displacement");
+        names[0] = "damage";
+        std::vector<DataComponentInterpretation::DataComponentInterpretation>
+          kinds(1 + dim,
+                DataComponentInterpretation::component_is_part_of_vector);
+        kinds[0] = DataComponentInterpretation::component_is_scalar;
+        if (quasi_static)
+          solid->copy_displacement_to_particles(quasi_static->displacement());
+        particles_out.build_patches(solid->particles(), names, kinds);
         write_record(particles_out, "pd_nodes", node_records);
       }
     ++vtu_counter;
@@ -263,7 +312,8 @@ namespace hfpd
     const unsigned int                         step,
     const double                               time,
     const double                               dt,
-    const typename DarcyFlow<dim>::StepReport &report)
+    const typename DarcyFlow<dim>::StepReport &report,
+    const std::vector<double>                 &solid_columns)
   {
     injected += report.injected;
     boundary_inflow += report.boundary_inflow;
@@ -283,16 +333,18 @@ namespace hfpd
         local_min = std::min(local_min, local[0][k]);
         local_max = std::max(local_max, local[0][k]);
       }
-    statistics.row({double(step),
-                    time,
-                    dt,
-                    double(report.linear_iterations),
-                    Utilities::MPI::min(local_min, comm),
-                    Utilities::MPI::max(local_max, comm),
-                    injected,
-                    boundary_inflow,
-                    stored,
-                    error});
+    std::vector<double> columns = {double(step),
+                                   time,
+                                   dt,
+                                   double(report.linear_iterations),
+                                   Utilities::MPI::min(local_min, comm),
+                                   Utilities::MPI::max(local_max, comm),
+                                   injected,
+                                   boundary_inflow,
+                                   stored,
+                                   error};
+    columns.insert(columns.end(), solid_columns.begin(), solid_columns.end());
+    statistics.row(columns);
     std::vector<double> row = {time};
     for (const double v : probe_evaluator->evaluate(flow.pressure()))
       row.push_back(v);
@@ -384,6 +436,48 @@ namespace hfpd
     pcout.get_stream().unsetf(std::ios_base::floatfield);
   }
 
+  // @sect4{Time steps that land on every stop}
+  template <int dim>
+  std::vector<double>
+  HydraulicFractureProblem<dim>::stop_times() const
+  {
+    std::vector<double> stops = {prm.time.end_time};
+    for (const double t : prm.output.sample_times)
+      stops.push_back(t);
+    for (const auto &v : verification_times)
+      stops.push_back(v.time);
+    if (sneddon)
+      for (const double t : prm.verification.check_times)
+        stops.push_back(t);
+    if (prm.time.refined_time_step > 0 && prm.time.refine_after > 0 &&
+        prm.time.refine_after < prm.time.end_time)
+      stops.push_back(prm.time.refine_after);
+    std::sort(stops.begin(), stops.end());
+    return stops;
+  }
+
+  template <int dim>
+  double
+  HydraulicFractureProblem<dim>::step_size(
+    const double               time,
+    const std::vector<double> &stops) const
+  {
+    const double tiny = 1e-9 * prm.time.time_step;
+    const double base =
+      (prm.time.refined_time_step > 0 && time >= prm.time.refine_after - tiny) ?
+        prm.time.refined_time_step :
+        prm.time.time_step;
+    const double next_stop =
+      *std::find_if(stops.begin(), stops.end(), [&](const double s) {
+        return s > time + tiny;
+      });
+    double dt = std::min(base, next_stop - time);
+    // Avoid a sliver of a step just before a stop.
+    if (next_stop - (time + dt) < 1e-3 * base)
+      dt = next_stop - time;
+    return dt;
+  }
+
   // @sect4{The flow-only scene}
   //
   // Darcy flow in a skeleton that does not move: the theta scheme of
@@ -393,29 +487,16 @@ namespace hfpd
   void
   HydraulicFractureProblem<dim>::run_flow_only()
   {
-    std::vector<double> stops = {prm.time.end_time};
-    for (const double t : prm.output.sample_times)
-      stops.push_back(t);
-    for (const auto &v : verification_times)
-      stops.push_back(v.time);
-    std::sort(stops.begin(), stops.end());
-
-    const double end  = prm.time.end_time;
-    double       time = 0;
-    unsigned int step = 0;
+    const std::vector<double> stops = stop_times();
+    const double              end   = prm.time.end_time;
+    double                    time  = 0;
+    unsigned int              step  = 0;
     write_vtu(0.);
     record_samples(0.);
     const double tiny = 1e-9 * prm.time.time_step;
     while (time < end - tiny)
       {
-        const double next_stop =
-          *std::find_if(stops.begin(), stops.end(), [&](const double s) {
-            return s > time + tiny;
-          });
-        double dt = std::min(prm.time.time_step, next_stop - time);
-        // Avoid a sliver of a step just before a stop.
-        if (next_stop - (time + dt) < 1e-3 * prm.time.time_step)
-          dt = next_stop - time;
+        const double dt = step_size(time, stops);
         typename DarcyFlow<dim>::StepReport report;
         {
           TimerOutput::Scope t(timer, "flow step (assembly and solve)");
@@ -431,8 +512,7 @@ namespace hfpd
             }
         }
         properties_changed = false;
-        time =
-          (std::abs(time + dt - next_stop) <= tiny) ? next_stop : time + dt;
+        time = (std::abs(time + dt - end) <= tiny) ? end : time + dt;
         ++step;
         record_step(step, time, dt, report);
         record_samples(time);
@@ -448,6 +528,179 @@ namespace hfpd
                     << " %  CG " << report.linear_iterations << std::endl;
             pcout.get_stream().unsetf(std::ios_base::floatfield);
           }
+      }
+  }
+
+  // @sect4{The pressure-driven scene (paper Sect. 4.3)}
+  //
+  // The crack pressure p_c(t) is prescribed on the nodes of the
+  // fracture-zone elements. Each step: the Darcy solve with that pressure
+  // (the fluid seeps into the rock), then the quasi-static solid under the
+  // nodal pore pressure, breaking bonds until none breaks, then damage,
+  // zones and properties for the next step. As the crack grows its new
+  // fracture-zone nodes receive p_c too. The coupling is one-way: the
+  // skeleton's strain rate does not enter the flow here (that is the
+  // fluid-driven scene).
+  //
+  // "The crack" is the fracture zone plus the cells the initial cracks run
+  // through: at a notch's ends the nodes have only about half the damage of
+  // the nodes along it (only the bonds towards the notch are cut), so the
+  // end cells fall into the transition zone, and the pressurised notch
+  // would be one cell shorter at each end than the notch itself (on mesh 1
+  // of Ex. 3, 0.08 m instead of 0.10 m).
+  template <int dim>
+  void
+  HydraulicFractureProblem<dim>::update_crack_nodes()
+  {
+    std::vector<types::global_dof_index> nodes, dofs(
+                                                  flow.dof_handler()
+                                                    .get_fe()
+                                                    .n_dofs_per_cell());
+    const auto on_initial_crack = [&](const auto &cell) {
+      // A crack through the cell cuts one of its diagonals (vertices 0-3
+      // and 1-2 in deal.II's numbering).
+      for (const auto &crack : scene.initial_cracks)
+        for (const auto &[a, b] : {std::pair<unsigned, unsigned>{0, 3}, {1, 2}})
+          if (crack.cuts(Point<2>(cell->vertex(a)[0], cell->vertex(a)[1]),
+                         Point<2>(cell->vertex(b)[0], cell->vertex(b)[1])))
+            return true;
+      return false;
+    };
+    for (const auto &cell : flow.dof_handler().active_cell_iterators())
+      if (!cell->is_artificial() &&
+          (coupling[cell->active_cell_index()].zone == Zone::fracture ||
+           on_initial_crack(cell)))
+        {
+          cell->get_dof_indices(dofs);
+          nodes.insert(nodes.end(), dofs.begin(), dofs.end());
+        }
+    flow.set_crack_nodes(nodes);
+  }
+
+  template <int dim>
+  std::pair<double, double>
+  HydraulicFractureProblem<dim>::fracture_zone_extent() const
+  {
+    double lo = 1e300, hi = -1e300;
+    for (const auto &cell : tria.active_cell_iterators())
+      if (cell->is_locally_owned() &&
+          coupling[cell->active_cell_index()].zone == Zone::fracture)
+        {
+          lo = std::min(lo, cell->center()[0]);
+          hi = std::max(hi, cell->center()[0]);
+        }
+    lo = Utilities::MPI::min(lo, comm);
+    hi = Utilities::MPI::max(hi, comm);
+    // The tips are the outer faces of the outermost fracture cells.
+    return lo > hi ? std::make_pair(0., 0.) :
+                     std::make_pair(lo - 0.5 * scene.dx, hi + 0.5 * scene.dx);
+  }
+
+  template <int dim>
+  void
+  HydraulicFractureProblem<dim>::run_pressure_driven()
+  {
+    const std::vector<double> stops = stop_times();
+    const double              end   = prm.time.end_time;
+    const double              tiny  = 1e-9 * prm.time.time_step;
+    const auto p_crack = [&](const double t) {
+      return scene.crack_pressure->value(Point<1>(t));
+    };
+    double       time = 0;
+    unsigned int step = 0;
+    bool         initiated = false;
+    write_vtu(0.);
+    while (time < end - tiny)
+      {
+        const double dt = step_size(time, stops);
+        update_crack_nodes();
+        typename DarcyFlow<dim>::StepReport report;
+        typename QuasiStaticSolver<dim>::Report solid_report;
+        try
+          {
+            {
+              TimerOutput::Scope t(timer, "flow step (assembly and solve)");
+              report = flow.advance(time, dt, coupling, properties_changed);
+            }
+            TimerOutput::Scope t(timer, "solid (equilibrium and breaking)");
+            quasi_static->set_pore_pressure(flow.pressure(),
+                                            prm.material.biot_coefficient);
+            solid_report = quasi_static->solve(step + 1, time + dt);
+          }
+        catch (const NumericalError &e)
+          {
+            std::ostringstream s;
+            s << "step " << step + 1 << ": " << e.what();
+            throw NumericalError(s.str());
+          }
+        time = (std::abs(time + dt - end) <= tiny) ? end : time + dt;
+        ++step;
+        properties_changed = false;
+        if (solid_report.bonds_broken > 0)
+          {
+            TimerOutput::Scope t(timer, "coupling (damage to properties)");
+            update_damage_field();
+            properties_changed =
+              coupling.update(flow.dof_handler(), &node_damage);
+          }
+        if (solid_report.cascade_capped && !is_quiet())
+          pcout << "step " << step << ": the cascade reached 'Solid/Maximum "
+                << "cascade rounds' = " << prm.solid.max_cascade_rounds
+                << "; bonds beyond s_c remain for the next step" << std::endl;
+        const auto extent = fracture_zone_extent();
+        record_step(step,
+                    time,
+                    dt,
+                    report,
+                    {p_crack(time),
+                     double(solid_report.solves),
+                     double(solid_report.iterations),
+                     double(solid_report.linear_iterations),
+                     double(solid_report.bonds_broken),
+                     double(solid_report.frozen_nodes),
+                     extent.first,
+                     extent.second});
+        record_samples(time);
+        if (sneddon)
+          {
+            for (const double t : prm.verification.check_times)
+              if (std::abs(t - time) <= tiny)
+                sneddon->record_opening(*solid,
+                                        quasi_static->displacement(),
+                                        time,
+                                        p_crack(time),
+                                        verification);
+            if (solid_report.bonds_broken > 0)
+              sneddon->record_initiation(time,
+                                         p_crack(time),
+                                         p_crack(time) - p_crack(time - dt),
+                                         verification);
+          }
+        const bool first_growth = solid_report.bonds_broken > 0 && !initiated;
+        initiated               = initiated || solid_report.bonds_broken > 0;
+        const bool last         = time >= end - tiny;
+        const bool sample       = std::any_of(
+          prm.output.sample_times.begin(),
+          prm.output.sample_times.end(),
+          [&](const double t) { return std::abs(t - time) <= tiny; });
+        if (step % prm.output.interval == 0 || last || sample || first_growth)
+          {
+            write_vtu(time);
+            if (!is_quiet())
+              pcout << "step " << std::setw(6) << step << "  t = "
+                    << std::scientific << std::setprecision(4) << time
+                    << " s  p_c = " << std::setprecision(4) << p_crack(time)
+                    << " Pa  solid: " << solid_report.solves << " solve(s), "
+                    << solid_report.iterations << " it, CG "
+                    << solid_report.linear_iterations << ", bonds broken "
+                    << solid_report.bonds_broken << std::endl;
+            pcout.get_stream().unsetf(std::ios_base::floatfield);
+          }
+      }
+    if (sneddon)
+      {
+        const auto extent = fracture_zone_extent();
+        sneddon->set_final_tips(extent.first, extent.second);
       }
   }
 
@@ -471,7 +724,11 @@ namespace hfpd
       }
     if (prm.scene.kind == "flow only")
       run_flow_only();
+    else if (prm.scene.kind == "pressure driven")
+      run_pressure_driven();
     print_verification_summary();
+    if (sneddon)
+      sneddon->print_summary(pcout);
     if (prm.output.timing)
       {
         timer.print_wall_time_statistics(comm);

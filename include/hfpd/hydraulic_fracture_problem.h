@@ -15,8 +15,10 @@
 #include <hfpd/output/csv_file.h>
 #include <hfpd/parameters.h>
 #include <hfpd/peridynamics/peridynamic_solid.h>
+#include <hfpd/peridynamics/quasi_static_solver.h>
 #include <hfpd/point_evaluator.h>
 #include <hfpd/scene.h>
+#include <hfpd/verification/sneddon_opening.h>
 
 #include <memory>
 #include <string>
@@ -51,6 +53,22 @@ namespace hfpd
     void
     run_flow_only();
     void
+    run_pressure_driven();
+    /// The time step from @p time: 'Time step', or 'Refined time step'
+    /// after 'Refine after'; shortened to land on the next stop.
+    double
+    step_size(const double time, const std::vector<double> &stops) const;
+    /// The times the loop lands on exactly: the end, sample and
+    /// verification times, the refinement time.
+    std::vector<double>
+    stop_times() const;
+    /// Prescribe the crack pressure on the DoFs of the fracture-zone cells.
+    void
+    update_crack_nodes();
+    /// x extent [min, max] of the fracture-zone cells over all ranks.
+    std::pair<double, double>
+    fracture_zone_extent() const;
+    void
     update_damage_field();
     void
     write_vtu(const double time);
@@ -58,7 +76,8 @@ namespace hfpd
     record_step(const unsigned int                         step,
                 const double                               time,
                 const double                               dt,
-                const typename DarcyFlow<dim>::StepReport &report);
+                const typename DarcyFlow<dim>::StepReport &report,
+                const std::vector<double>                 &solid_columns = {});
     void
     record_samples(const double time);
     void
@@ -79,6 +98,8 @@ namespace hfpd
     DarcyFlow<dim>                            flow;
     DamagePermeabilityCoupling<dim>           coupling;
     std::unique_ptr<PeridynamicSolid<dim>>    solid;
+    std::unique_ptr<QuasiStaticSolver<dim>>   quasi_static;
+    std::unique_ptr<SneddonOpening<dim>>      sneddon;
     TrilinosWrappers::MPI::Vector             node_damage; // ghosted
     bool                                      properties_changed = true;
 

@@ -95,8 +95,10 @@ namespace hfpd
       cells.assign(tria.n_active_cells(), ElementProperties());
     std::vector<types::global_dof_index> dofs(
       node_dofs.get_fe().n_dofs_per_cell());
+    // Ghost cells too: a rank prescribes the crack pressure on every DoF of
+    // a fracture-zone cell it sees, so that ranks agree on shared DoFs.
     for (const auto &cell : node_dofs.active_cell_iterators())
-      if (cell->is_locally_owned())
+      if (!cell->is_artificial())
         {
           double phi = 0;
           if (node_damage)

@@ -12,6 +12,8 @@
 #include <hfpd/flow/q1_element_matrices.h>
 
 #include <Epetra_MultiVector.h>
+#include <hfpd/timer_section.h>
+
 #include <Teuchos_ParameterList.hpp>
 #include <cmath>
 #include <optional>
@@ -19,19 +21,6 @@
 
 namespace hfpd
 {
-  namespace
-  {
-    // A timer section that exists only when a timer is attached.
-    std::optional<TimerOutput::Scope>
-    section(TimerOutput *timer, const std::string &name)
-    {
-      std::optional<TimerOutput::Scope> scope;
-      if (timer)
-        scope.emplace(*timer, name);
-      return scope;
-    }
-  } // namespace
-
   template <int dim>
   DarcyFlow<dim>::DarcyFlow(
     const Scene<dim>                                &scene,
@@ -127,7 +116,31 @@ namespace hfpd
           VectorTools::interpolate_boundary_values(
             mapping, dofs, side, *scene.flow_sides[side].value, constraints);
         }
+    if (!crack_nodes.empty())
+      {
+        const double p_crack = scene.crack_pressure->value(Point<1>(time));
+        for (const auto dof : crack_nodes)
+          if (!constraints.is_constrained(dof))
+            {
+              constraints.add_line(dof);
+              constraints.set_inhomogeneity(dof, p_crack);
+            }
+      }
     constraints.close();
+  }
+
+  template <int dim>
+  void
+  DarcyFlow<dim>::set_crack_nodes(std::vector<types::global_dof_index> nodes)
+  {
+    std::sort(nodes.begin(), nodes.end());
+    nodes.erase(std::unique(nodes.begin(), nodes.end()), nodes.end());
+    const bool changed = nodes != crack_nodes;
+    // Every rank rebuilds its matrix if any rank's set changed.
+    crack_nodes_changed =
+      crack_nodes_changed ||
+      Utilities::MPI::max(changed ? 1 : 0, comm) == 1;
+    crack_nodes = std::move(nodes);
   }
 
   template <int dim>
@@ -351,7 +364,9 @@ namespace hfpd
   {
     old_solution = solution;
     make_constraints(time + dt);
-    const bool with_matrix = properties_changed || dt != matrix_dt;
+    const bool with_matrix =
+      properties_changed || crack_nodes_changed || dt != matrix_dt;
+    crack_nodes_changed = false;
     {
       const auto scope = section(timer, "flow: assembly");
       assemble(time, dt, coupling, with_matrix);

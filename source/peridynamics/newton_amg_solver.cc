@@ -4,6 +4,7 @@
 
 #include <hfpd/errors.h>
 #include <hfpd/peridynamics/newton_amg_solver.h>
+#include <hfpd/timer_section.h>
 
 #include <Teuchos_ParameterList.hpp>
 #include <ml_MultiLevelPreconditioner.h>
@@ -136,7 +137,10 @@ namespace hfpd
     ML_Epetra::SetDefaults("SA", list);
     list.set("aggregation: type", "Uncoupled");
     list.set("smoother: type", "Chebyshev");
-    list.set("smoother: sweeps", 2);
+    // Degree-1 Chebyshev: the wide PD stencil makes each smoothing sweep
+    // as dear as a matrix-vector product, and a second degree did not cut
+    // the CG iterations on Ex. 3 (22 either way; 1.6x the time).
+    list.set("smoother: sweeps", 1);
     list.set("coarse: type", "Amesos-KLU");
     list.set("coarse: max size", 2000);
     list.set("aggregation: threshold", 0.0);
@@ -173,10 +177,17 @@ namespace hfpd
             " Newton steps ('Solid/Maximum Newton iterations'); tolerance " +
             std::to_string(tol) + ".");
         if (!has_pattern)
-          make_pattern();
+          {
+            const auto scope = section(problem.timer, "solid: tangent pattern");
+            make_pattern();
+          }
         if (problem.tangent_changed || !amg)
           {
-            assemble();
+            {
+              const auto scope = section(problem.timer, "solid: tangent assembly");
+              assemble();
+            }
+            const auto scope = section(problem.timer, "solid: AMG set-up");
             build_preconditioner();
             problem.tangent_changed = false;
           }
@@ -194,6 +205,7 @@ namespace hfpd
         TrilinosWrappers::SolverCG cg(control);
         try
           {
+            const auto scope = section(problem.timer, "solid: CG");
             cg.solve(matrix, increment, rhs, *amg);
           }
         catch (const std::exception &)

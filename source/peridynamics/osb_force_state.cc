@@ -137,14 +137,22 @@ namespace hfpd
       [&](const std::size_t begin, const std::size_t end) {
         for (std::size_t i = begin; i < end; ++i)
           {
-            const double q_i    = alpha_p[i] / m[i];
-            double       f[dim] = {};
+            double f[dim] = {};
             // All bonds, broken or not (physics.md section 1).
             for (auto k = bonds.offsets[i]; k < bonds.offsets[i + 1]; ++k)
               {
                 const std::size_t j = bonds.neighbour[k];
-                const double      s =
-                  bonds.weighted_volume[k] * (q_i + alpha_p[j] / m[j]);
+                // A broken bond runs through the crack: the fluid there
+                // pushes on both of its ends with the crack pressure, the
+                // larger of the two nodal values.
+                const double p_i = bonds.broken[k] ?
+                                     std::max(alpha_p[i], alpha_p[j]) :
+                                     alpha_p[i];
+                const double p_j = bonds.broken[k] ?
+                                     std::max(alpha_p[i], alpha_p[j]) :
+                                     alpha_p[j];
+                const double s =
+                  bonds.weighted_volume[k] * (p_i / m[i] + p_j / m[j]);
                 for (unsigned int e = 0; e < dim; ++e)
                   f[e] += s * (x[j][e] - x[i][e]);
               }

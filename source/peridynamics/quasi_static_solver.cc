@@ -2,6 +2,7 @@
 #include <hfpd/peridynamics/adr_solver.h>
 #include <hfpd/peridynamics/newton_amg_solver.h>
 #include <hfpd/peridynamics/quasi_static_solver.h>
+#include <hfpd/timer_section.h>
 
 #include <cmath>
 
@@ -75,6 +76,7 @@ namespace hfpd
   QuasiStaticSolver<dim>::residual(const std::vector<double> &u_trial,
                                    std::vector<double>       &r) const
   {
+    const auto          scope = section(timer, "solid: force evaluation");
     std::vector<double> theta;
     forces.dilatation(u_trial, theta);
     forces.internal_force(u_trial, theta, r);
@@ -225,11 +227,16 @@ namespace hfpd
         total.iterations += once.iterations;
         total.linear_iterations += once.linear_iterations;
         total.residual = once.residual;
-        const auto broken = solid.break_bonds(u, s_c);
+        types::global_dof_index broken;
+        {
+          const auto scope = section(timer, "solid: bond breaking");
+          broken           = solid.break_bonds(u, s_c);
+        }
         total.bonds_broken += broken;
         if (broken == 0)
           break;
-        tangent_changed = true;
+        tangent_changed  = true;
+        const auto scope = section(timer, "solid: detached nodes");
         update_frozen();
         if (round + 1 >= prm.solid.max_cascade_rounds)
           {

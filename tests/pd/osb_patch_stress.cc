@@ -58,8 +58,14 @@ check(std::ofstream &log)
             << "), sigma_yy = " << sigma[1][1] / 1e6 << " (Hooke "
             << hooke[1][1] / 1e6 << "), sigma_xy = " << sigma[0][1] / 1e6
             << " (Hooke " << hooke[0][1] / 1e6 << ")" << std::endl;
-        log << "    max relative stress error " << std::setprecision(3)
-            << std::scientific << worst << std::defaultfloat;
+        log << "    relative error sigma_xx " << std::setprecision(3)
+            << std::scientific
+            << (hooke[0][0] != 0 ? std::abs(sigma[0][0] / hooke[0][0] - 1) : 0.)
+            << ", sigma_yy "
+            << (hooke[1][1] != 0 ? std::abs(sigma[1][1] / hooke[1][1] - 1) : 0.)
+            << ", sigma_xy "
+            << (hooke[0][1] != 0 ? std::abs(sigma[0][1] / hooke[0][1] - 1) : 0.)
+            << "; max " << worst << std::defaultfloat;
         if (trace(eps) != 0)
           log << ", |theta - tr eps|/tr eps = " << std::scientific
               << std::setprecision(1) << (theta_error < 1e-13 ? 0. : theta_error)
@@ -76,7 +82,7 @@ check(std::ofstream &log)
   const double e_sh  = apply(shear, "pure shear eps_xy = 1e-3");
   const double e_iso = apply(isotropic, "isotropic eps = 1e-3 I");
   if (i >= 0)
-    log << "  targets: uniaxial <= 1 % " << (e_uni <= 0.01 ? "met" : "NOT met")
+    log << "  targets (every nonzero component): uniaxial <= 1 % " << (e_uni <= 0.01 ? "met" : "NOT met")
         << ", shear <= 2.5 % " << (e_sh <= 0.025 ? "met" : "NOT met")
         << ", isotropic round-off " << (e_iso <= 1e-12 ? "met" : "NOT met")
         << std::endl;

@@ -67,6 +67,12 @@ namespace hfpd
             const DamagePermeabilityCoupling<dim> &coupling,
             const bool                             properties_changed);
 
+    /// 'pressure driven' scenes: from the next step on, the pressure at
+    /// these (locally relevant) DoFs is the scene's crack pressure at the
+    /// end of the step. The matrix is rebuilt when the set changes.
+    void
+    set_crack_nodes(std::vector<types::global_dof_index> dofs);
+
     /// Time the parts of a step (assembly, preconditioner set-up, solve,
     /// balance) in @p timer's sections "flow: ...".
     void
@@ -142,6 +148,8 @@ namespace hfpd
     TrilinosWrappers::MPI::Vector                      old_solution; // ghosted
     std::unique_ptr<TrilinosWrappers::PreconditionAMG> amg;
     std::unique_ptr<TrilinosWrappers::SolverDirect>    direct;
+    std::vector<types::global_dof_index>               crack_nodes;
+    bool                                               crack_nodes_changed = false;
     double                                             matrix_dt    = -1;
     double                                             matrix_scale = 1;
     TimerOutput                                       *timer        = nullptr;

@@ -1,0 +1,163 @@
+#!/usr/bin/env bash
+# Benchmark: the peridynamic solid (issue 3, item 8). (1) One force
+# evaluation (dilatation + internal force) on a 2D box of 1000^2 nodes and a
+# 3D box of 35^3 nodes, m = 3, on 1 and 2 ranks, with a STREAM triad in the
+# same run; (2) a 2D plate of 100^2, 200^2, 400^2 nodes stretched by 1e-4 m,
+# solved by Newton-AMG and by ADR on one rank. Writes Markdown tables to
+# stdout (and to doc/benchmarks_solid.md when given --write).
+# Usage: bash benchmarks/pd_solid.sh [--write]   (after scripts/hfpd.sh)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+export DEAL_II_NUM_THREADS=1 # one rank = one core
+cmake --build build --target pd_solid_benchmark -j2 > /dev/null
+bench=./build/benchmarks/pd_solid_benchmark
+cap=1200 # seconds per solver run; ADR stops (and says so) near the cap
+work=$(mktemp -d)
+machine="$(lscpu | sed -n 's/^Model name: *//p' | head -1), $(nproc) cores, $(free -g | awk '/Mem:/{print $2}') GiB"
+start=$(date +%s)
+value() { sed -n "s/^$2 = //p" "$1"; }
+
+# Force evaluations: three runs per case, keep the run with the fastest
+# evaluation (its triad is the bandwidth of that same run).
+for config in "2 1000" "3 35"; do
+  for ranks in 1 2; do
+    best=""
+    for repeat in 1 2 3; do
+      mpirun -np $ranks $bench forces $config > "$work/try"
+      t=$(value "$work/try" "force time")
+      if [ -z "$best" ] || python3 -c "import sys; sys.exit(0 if $t < $best else 1)"; then
+        best=$t
+        cp "$work/try" "$work/forces_${config% *}_$ranks"
+      fi
+    done
+  done
+done
+
+# Solver runs: one each (the ADR runs dominate the script's time).
+for n in 100 200 400; do
+  for solver in newton adr; do
+    timeout $((cap + 300)) mpirun -np 1 $bench solve $solver $n $cap \
+      > "$work/solve_${solver}_$n" ||
+      echo "status = failed or killed (exit $?)" >> "$work/solve_${solver}_$n"
+  done
+done
+elapsed=$(( $(date +%s) - start ))
+
+out=$(python3 - "$work" "$machine" "$(date -u +%Y-%m-%d)" "$elapsed" "$cap" <<'PY'
+import sys
+work, machine, date, elapsed, cap = sys.argv[1:]
+
+def read(name):
+    d = {}
+    for line in open(f"{work}/{name}"):
+        if " = " in line:
+            k, v = line.rstrip("\n").split(" = ", 1)
+            d[k] = v
+    return d
+
+def verdict(ok):
+    return "met" if ok else "NOT met"
+
+print(f"Machine: {machine}; {date}; the runs took {elapsed} s. "
+      "One force evaluation is OsbForceState::dilatation() (all nodes with "
+      "families, halo included) then internal_force() (owned nodes), m = 3, "
+      "one thread per rank, fastest of 10 evaluations in each of three runs; "
+      "bonds are those of the owned nodes (each bond counted once per end). "
+      "The triad a = b + s c on 2^25 doubles per rank ran in the same process "
+      "right after (24 bytes per element, fastest of 10); 'bytes per bond' is "
+      "the triad bandwidth over the bond rate: the traffic per bond at which "
+      "the force loops would be bound by memory (they stream about 26 B per "
+      "bond: index, weighted volume and flag, in both loops).\n")
+print("| box | nodes | bonds | 1 rank: bonds/s per core | 2 ranks: bonds/s per core | 2 ranks / 1 rank | triad GB/s (1 rank; 2 ranks) | bytes per bond (1 rank; 2 ranks) | dilatation : internal force [s] (1 rank) |")
+print("|---|---|---|---|---|---|---|---|---|")
+force, notes = {}, []
+for dim, n in (("2", "1000"), ("3", "35")):
+    one, two = read(f"forces_{dim}_1"), read(f"forces_{dim}_2")
+    r1 = float(one["bonds per second"])
+    r2 = float(two["bonds per second"])
+    force[dim] = (r1, r2)
+    print(f"| {n}^{dim} | {one['nodes']} | {one['bonds']} | {r1/1e6:.0f} M | "
+          f"{r2/2e6:.0f} M | {r2/r1:.2f}x | {float(one['triad GB/s']):.1f}; "
+          f"{float(two['triad GB/s']):.1f} | "
+          f"{float(one['bytes per bond at triad bandwidth']):.0f}; "
+          f"{float(two['bytes per bond at triad bandwidth']):.0f} | "
+          f"{float(one['dilatation time']):.3g} : {float(one['internal force time']):.3g} |")
+    notes.append(f"{n}^{dim} on 2 ranks: dilatation() also visits the halo nodes' "
+                 f"families, {int(two['bonds with halo families'])/int(two['bonds']):.2f}x "
+                 f"the bonds; the halo exchange of u (not in the rate) took "
+                 f"{float(two['halo exchange time'])*1e3:.2g} ms per evaluation; "
+                 f"dilatation : internal force {float(two['dilatation time']):.3g} : "
+                 f"{float(two['internal force time']):.3g} s.")
+print()
+for note in notes:
+    print(f"- {note}")
+
+print(f"\nQuasi-static solve of a 1 m x 1 m plate (plane strain, E = 1 GPa, "
+      "nu = 0.25, m = 3), left side fixed, right side u = (1e-4, 0) m, no "
+      "breaking, |r| <= 1e-6 |r_0|, one rank, one run each; ADR is capped "
+      f"near {cap} s. Peak memory is VmHWM of the whole process (mesh, "
+      "particles, families, solver); 'tangent + AMG' is the peak above the "
+      "resident set before the solve, which is zero for ADR. centre u_x "
+      "compares the two answers (about 5e-5 m).\n")
+print("| nodes | solver | status | wall time [s] | iterations | CG iterations | centre u_x [m] | peak memory [MiB] | peak per node [B] | tangent + AMG per node [B] | time ADR / Newton |")
+print("|---|---|---|---|---|---|---|---|---|---|---|")
+solves = {}
+for n in ("100", "200", "400"):
+    for solver in ("newton", "adr"):
+        s = read(f"solve_{solver}_{n}")
+        solves[(solver, n)] = s
+    nw, ad = solves[("newton", n)], solves[("adr", n)]
+    for solver, s in (("newton amg", nw), ("adr", ad)):
+        status = s.get("status", "failed")
+        if status == "capped":
+            status = f"> cap: |r|/|r_0| = {s['relative residual']}"
+        if "solve time" not in s:
+            print(f"| {n}^2 | {solver} | {status} | - | - | - | - | - | - | - | - |")
+            continue
+        ratio = ""
+        if solver == "adr" and "solve time" in nw:
+            ratio = f"{float(s['solve time'])/float(nw['solve time']):.1f}"
+            if s.get("status") != "converged":
+                ratio = "> " + ratio
+        print(f"| {s['nodes']} | {solver} | {status} | {float(s['solve time']):.2f} | "
+              f"{s['iterations']} | {s['CG iterations'] if solver != 'adr' else '-'} | "
+              f"{s['centre u_x']} | {float(s['peak memory MiB']):.0f} | "
+              f"{float(s['peak memory per node B']):.0f} | "
+              f"{float(s['solve memory per node B']):.0f} | {ratio} |")
+
+print("\nAgainst the targets of issue 3:\n")
+print("| target | measured | verdict |")
+print("|---|---|---|")
+r1, r2 = force["2"]
+print(f"| 2D force evaluation >= 250 M bonds/s per core | {r1/1e6:.0f} M (1 rank) | {verdict(r1 >= 250e6)} |")
+print(f"| 2D on 2 cores >= 1.7x one core | {r2/r1:.2f}x | {verdict(r2 >= 1.7 * r1)} |")
+r1, r2 = force["3"]
+print(f"| 3D force evaluation >= 120 M bonds/s per core | {r1/1e6:.0f} M (1 rank) | {verdict(r1 >= 120e6)} |")
+nw, ad = solves[("newton", "400")], solves[("adr", "400")]
+if "solve time" in nw and "solve time" in ad:
+    ratio = float(ad["solve time"]) / float(nw["solve time"])
+    capped = ad.get("status") != "converged"
+    print(f"| Newton-AMG >= 5x faster than ADR at 160k nodes | {'> ' if capped else ''}{ratio:.1f}x "
+          f"({float(nw['solve time']):.1f} s against {float(ad['solve time']):.1f} s) | "
+          f"{verdict(ratio >= 5) if (ratio >= 5 or not capped) else 'unknown (ADR capped)'} |")
+else:
+    print("| Newton-AMG >= 5x faster than ADR at 160k nodes | a run failed | NOT met |")
+# "Nearly flat": CG iterations per Newton step at 160k within 1.5x of 10k.
+cg = []
+for n in ("100", "200", "400"):
+    s = solves[("newton", n)]
+    cg.append(int(s["CG iterations"]) / max(1, int(s["iterations"])) if "solve time" in s else float("nan"))
+print(f"| CG iterations nearly flat (per Newton step, 160k within 1.5x of 10k) | "
+      f"{', '.join(f'{c:g}' for c in cg)} | {verdict(cg[2] <= 1.5 * cg[0])} |")
+if "solve time" in nw:
+    peak, solver_part = float(nw["peak memory per node B"]), float(nw["solve memory per node B"])
+    print(f"| <= 6 KB per node with the tangent (160k nodes) | {peak/1000:.1f} KB peak per node, "
+          f"of which tangent + AMG {solver_part/1000:.1f} KB | {verdict(peak <= 6000)} |")
+PY
+)
+echo "$out"
+if [ "${1:-}" = "--write" ]; then
+  echo "$out" > doc/benchmarks_solid.md
+fi
+rm -rf "$work"

@@ -1,0 +1,86 @@
+// hfpd: paper Ex. 3 (Sect. 4.3): the opening of a pressurised straight crack
+// against Sneddon's solution, and the pressure at which it starts to grow
+// against Griffith's.
+#ifndef hfpd_sneddon_opening_h
+#define hfpd_sneddon_opening_h
+
+#include <deal.II/base/conditional_ostream.h>
+
+#include <hfpd/line_segment.h>
+#include <hfpd/output/csv_file.h>
+#include <hfpd/parameters.h>
+#include <hfpd/peridynamics/peridynamic_solid.h>
+
+#include <vector>
+
+namespace hfpd
+{
+  using namespace dealii;
+
+  /// Sneddon's half opening (Eq. 4.5) of a crack of half length l_c under
+  /// the pressure p in plane strain: u(x) = (2 p l_c/E') sqrt(1 - x^2/l_c^2),
+  /// E' = E/(1 - nu^2), x from the crack's centre.
+  double
+  sneddon_half_opening(const double x,
+                       const double p,
+                       const double l_c,
+                       const double E,
+                       const double nu);
+
+  /// Griffith's critical pressure of that crack, sqrt(E' Gc/(pi l_c)).
+  double
+  griffith_pressure(const double E,
+                    const double nu,
+                    const double Gc,
+                    const double l_c);
+
+  /// The half opening is measured on the first initial crack, which must be
+  /// straight and lie between two node rows (a horizontal crack between
+  /// rows in this version): half the jump of the normal displacement
+  /// between the node rows just above and just below it, at each node x.
+  template <int dim>
+  class SneddonOpening
+  {
+  public:
+    SneddonOpening(const Scene<dim> &scene, const Parameters &prm);
+
+    /// Compare the opening under the crack pressure @p p at @p time with
+    /// Sneddon's; rows 'half_opening' into @p csv.
+    void
+    record_opening(const PeridynamicSolid<dim> &solid,
+                   const std::vector<double>   &u,
+                   const double                 time,
+                   const double                 p,
+                   CsvFile                     &csv);
+
+    /// The first step that breaks bonds: the row 'initiation_pressure'.
+    void
+    record_initiation(const double time, const double p, const double dp, CsvFile &csv);
+
+    /// The tip positions at the end of the run (x extent of the fracture
+    /// zone), for the symmetry check.
+    void
+    set_final_tips(const double x_min, const double x_max);
+
+    void
+    print_summary(ConditionalOStream &out) const;
+
+  private:
+    struct Check
+    {
+      double time, pressure;
+      double max_relative_error; // max over |x| <= 0.8 l_c of |u/u_S - 1|
+      double centre_opening, centre_reference;
+    };
+    const Scene<dim>   &scene;
+    const Parameters   &prm;
+    LineSegment         crack;
+    double              l_c, x_c, y_c, y_above, y_below;
+    std::vector<Check>  checks;
+    double              initiation_time = -1, initiation_pressure = 0,
+           initiation_resolution = 0;
+    double tip_min = 0, tip_max = 0;
+  };
+} // namespace hfpd
+
+#endif

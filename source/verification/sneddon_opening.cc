@@ -1,0 +1,202 @@
+#include <hfpd/errors.h>
+#include <hfpd/verification/sneddon_opening.h>
+
+#include <cmath>
+#include <iomanip>
+#include <map>
+
+namespace hfpd
+{
+  double
+  sneddon_half_opening(const double x,
+                       const double p,
+                       const double l_c,
+                       const double E,
+                       const double nu)
+  {
+    const double E_prime = E / (1 - nu * nu);
+    const double r       = x / l_c;
+    return r * r >= 1 ? 0. : 2 * p * l_c / E_prime * std::sqrt(1 - r * r);
+  }
+
+  double
+  griffith_pressure(const double E,
+                    const double nu,
+                    const double Gc,
+                    const double l_c)
+  {
+    return std::sqrt(E / (1 - nu * nu) * Gc / (numbers::PI * l_c));
+  }
+
+  template <int dim>
+  SneddonOpening<dim>::SneddonOpening(const Scene<dim> &scene,
+                                      const Parameters &prm)
+    : scene(scene)
+    , prm(prm)
+  {
+    if (scene.initial_cracks.empty())
+      throw InputError("entry 'Verification/Exact solution' = 'sneddon' "
+                       "needs an initial crack ('Cracks/Initial cracks' is "
+                       "empty).");
+    crack = scene.initial_cracks.front();
+    if (std::abs(crack.a[1] - crack.b[1]) > 1e-12 * crack.length())
+      throw InputError("entry 'Verification/Exact solution' = 'sneddon': the "
+                       "first initial crack must be horizontal (y1 = y2).");
+    l_c = 0.5 * crack.length();
+    x_c = 0.5 * (crack.a[0] + crack.b[0]);
+    y_c = crack.a[1];
+    // The node rows just above and below the crack line.
+    const double y0 = scene.lower_left[1], dx = scene.dx;
+    const double k  = (y_c - y0) / dx;
+    if (std::abs(k - std::round(k)) < 1e-6)
+      throw InputError("entry 'Cracks/Initial cracks': for 'sneddon' the "
+                       "crack must lie between node rows, not on one (y = " +
+                       std::to_string(y_c) + ").");
+    y_below = y0 + std::floor(k) * dx;
+    y_above = y_below + dx;
+    for (const double t : prm.verification.check_times)
+      if (t > prm.time.end_time)
+        throw InputError("entry 'Verification/Check times': " +
+                         std::to_string(t) + " lies after 'Time/End time'.");
+  }
+
+  template <int dim>
+  void
+  SneddonOpening<dim>::record_opening(const PeridynamicSolid<dim> &solid,
+                                      const std::vector<double>   &u,
+                                      const double                 time,
+                                      const double                 p,
+                                      CsvFile                     &csv)
+  {
+    // (x, z) -> u_y on the row above and below; gathered on every rank.
+    std::vector<double> local; // x, +1/-1, u_y
+    const double        tol = 1e-6 * scene.dx;
+    const double z_mid = dim == 3 ? 0.5 * (scene.lower_left[dim - 1] +
+                                           scene.upper_right[dim - 1]) :
+                                    0.;
+    for (std::size_t i = 0; i < solid.n_owned_nodes(); ++i)
+      {
+        const auto &x = solid.position[i];
+        if (x[0] < crack.a[0] - tol || x[0] > crack.b[0] + tol)
+          continue;
+        if (dim == 3 && std::abs(x[dim - 1] - z_mid) > 0.5 * scene.dx)
+          continue;
+        const bool above = std::abs(x[1] - y_above) < tol;
+        const bool below = std::abs(x[1] - y_below) < tol;
+        if (above || below)
+          local.insert(local.end(),
+                       {x[0], above ? 1. : -1., u[dim * i + 1]});
+      }
+    const auto all =
+      Utilities::MPI::all_gather(solid.communicator(), local);
+    std::map<long, std::pair<double, double>> rows; // x index -> (up, down)
+    for (const auto &part : all)
+      for (std::size_t k = 0; k < part.size(); k += 3)
+        {
+          const long key = std::lround(part[k] / scene.dx);
+          (part[k + 1] > 0 ? rows[key].first : rows[key].second) = part[k + 2];
+        }
+    const double E = prm.material.youngs_modulus, nu = prm.material.poissons_ratio;
+    Check        check{time, p, 0., 0., sneddon_half_opening(0, p, l_c, E, nu)};
+    double       best_centre = 1e300;
+    for (const auto &[key, ud] : rows)
+      {
+        const double x         = key * scene.dx;
+        const double computed  = 0.5 * (ud.first - ud.second);
+        const double reference = sneddon_half_opening(x - x_c, p, l_c, E, nu);
+        csv.row("half_opening",
+                dim == 2 ?
+                  std::vector<double>{x, y_c, time, computed, reference,
+                                      std::abs(computed - reference)} :
+                  std::vector<double>{x, y_c, z_mid, time, computed, reference,
+                                      std::abs(computed - reference)});
+        if (std::abs(x - x_c) <= 0.8 * l_c + 1e-9)
+          check.max_relative_error =
+            std::max(check.max_relative_error,
+                     std::abs(computed / reference - 1));
+        if (std::abs(x - x_c) < best_centre)
+          {
+            best_centre          = std::abs(x - x_c);
+            check.centre_opening = computed;
+          }
+      }
+    checks.push_back(check);
+  }
+
+  template <int dim>
+  void
+  SneddonOpening<dim>::record_initiation(const double time,
+                                         const double p,
+                                         const double dp,
+                                         CsvFile     &csv)
+  {
+    if (initiation_time >= 0)
+      return;
+    initiation_time       = time;
+    initiation_pressure   = p;
+    initiation_resolution = dp;
+    const double reference = 59.235e6; // the paper's, Sect. 4.3
+    std::vector<double> row = {x_c, y_c};
+    if (dim == 3)
+      row.push_back(0.5 * (scene.lower_left[dim - 1] + scene.upper_right[dim - 1]));
+    row.insert(row.end(), {time, p, reference, std::abs(p - reference)});
+    csv.row("initiation_pressure", row);
+  }
+
+  template <int dim>
+  void
+  SneddonOpening<dim>::set_final_tips(const double x_min, const double x_max)
+  {
+    tip_min = x_min;
+    tip_max = x_max;
+  }
+
+  template <int dim>
+  void
+  SneddonOpening<dim>::print_summary(ConditionalOStream &out) const
+  {
+    const double E = prm.material.youngs_modulus, nu = prm.material.poissons_ratio;
+    out << "Verification: Sneddon opening and crack initiation (paper Ex. 3), "
+        << "dx = " << scene.dx << " m, delta = " << scene.horizon
+        << " m, l_c = " << l_c << " m" << std::endl;
+    for (const auto &c : checks)
+      out << "  p = " << std::fixed << std::setprecision(3) << c.pressure / 1e6
+          << " MPa (t = " << std::setprecision(3) << c.time
+          << " s): centre half opening " << std::scientific
+          << std::setprecision(4) << c.centre_opening << " m, Sneddon "
+          << c.centre_reference << " m; max |u/u_S - 1| at |x| <= 0.8 l_c = "
+          << std::fixed << std::setprecision(4) << c.max_relative_error
+          << " (target <= " << prm.verification.tolerance << "): "
+          << (c.max_relative_error <= prm.verification.tolerance ? "met" :
+                                                                   "NOT met")
+          << std::endl;
+    const double griffith =
+      griffith_pressure(E, nu, prm.material.fracture_energy, l_c);
+    if (initiation_time >= 0)
+      out << "  initiation: p = " << std::fixed << std::setprecision(3)
+          << initiation_pressure / 1e6 << " MPa (resolution "
+          << initiation_resolution / 1e6 << " MPa) at t = "
+          << std::setprecision(2) << initiation_time
+          << " s; paper 59.235 MPa, Griffith " << std::setprecision(2)
+          << griffith / 1e6 << " MPa" << std::endl;
+    else
+      out << "  initiation: none up to the end time (Griffith "
+          << std::fixed << std::setprecision(2) << griffith / 1e6 << " MPa)"
+          << std::endl;
+    if (initiation_time >= 0)
+      {
+        const double left = x_c - tip_min, right = tip_max - x_c;
+        out << "  final tips: x = " << std::setprecision(4) << tip_min
+            << " and " << tip_max << " m; |right - left|/dx = "
+            << std::setprecision(2) << std::abs(right - left) / scene.dx
+            << " (target <= 2): "
+            << (std::abs(right - left) <= 2 * scene.dx + 1e-9 ? "met" :
+                                                                "NOT met")
+            << std::endl;
+      }
+    out.get_stream().unsetf(std::ios_base::floatfield);
+  }
+
+  template class SneddonOpening<2>;
+  template class SneddonOpening<3>;
+} // namespace hfpd
