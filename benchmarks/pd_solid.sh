@@ -14,7 +14,7 @@ cmake --build build --target pd_solid_benchmark -j2 > /dev/null
 bench=./build/benchmarks/pd_solid_benchmark
 cap=1200 # seconds per solver run; ADR stops (and says so) near the cap
 work=$(mktemp -d)
-machine="$(lscpu | sed -n 's/^Model name: *//p' | head -1), $(nproc) cores, $(free -g | awk '/Mem:/{print $2}') GiB"
+machine="$(lscpu | sed -n 's/^Model name: *//p' | head -1), $(nproc) cores, $(free -g | awk '/Mem:/{print $2}') GiB, load average $(cut -d' ' -f1 /proc/loadavg) before the runs"
 start=$(date +%s)
 value() { sed -n "s/^$2 = //p" "$1"; }
 
@@ -100,8 +100,17 @@ print(f"\nQuasi-static solve of a 1 m x 1 m plate (plane strain, E = 1 GPa, "
       "particles, families, solver); 'tangent + AMG' is the peak above the "
       "resident set before the solve, which is zero for ADR. centre u_x "
       "compares the two answers (about 5e-5 m).\n")
-print("| nodes | solver | status | wall time [s] | iterations | CG iterations | centre u_x [m] | peak memory [MiB] | peak per node [B] | tangent + AMG per node [B] | time ADR / Newton |")
-print("|---|---|---|---|---|---|---|---|---|---|---|")
+print("| nodes | solver | status | wall time [s] | of which [s] | iterations | CG iterations | centre u_x [m] | peak memory [MiB] | peak per node [B] | tangent + AMG per node [B] | time ADR / Newton |")
+print("|---|---|---|---|---|---|---|---|---|---|---|---|")
+
+def split(s):
+    # The solver's "solid: ..." TimerOutput sections, where the library has them.
+    names = (("tangent pattern", "pattern"), ("tangent assembly", "assembly"),
+             ("AMG set-up", "AMG set-up"), ("CG", "CG"),
+             ("force evaluation", "force evaluations"))
+    parts = [f"{short} {float(s['section solid: ' + name]):.3g}"
+             for name, short in names if "section solid: " + name in s]
+    return ", ".join(parts) if parts else "-"
 solves = {}
 for n in ("100", "200", "400"):
     for solver in ("newton", "adr"):
@@ -113,14 +122,14 @@ for n in ("100", "200", "400"):
         if status == "capped":
             status = f"> cap: |r|/|r_0| = {s['relative residual']}"
         if "solve time" not in s:
-            print(f"| {n}^2 | {solver} | {status} | - | - | - | - | - | - | - | - |")
+            print(f"| {n}^2 | {solver} | {status} | - | - | - | - | - | - | - | - | - |")
             continue
         ratio = ""
         if solver == "adr" and "solve time" in nw:
             ratio = f"{float(s['solve time'])/float(nw['solve time']):.1f}"
             if s.get("status") != "converged":
                 ratio = "> " + ratio
-        print(f"| {s['nodes']} | {solver} | {status} | {float(s['solve time']):.2f} | "
+        print(f"| {s['nodes']} | {solver} | {status} | {float(s['solve time']):.2f} | {split(s)} | "
               f"{s['iterations']} | {s['CG iterations'] if solver != 'adr' else '-'} | "
               f"{s['centre u_x']} | {float(s['peak memory MiB']):.0f} | "
               f"{float(s['peak memory per node B']):.0f} | "

@@ -290,11 +290,12 @@ namespace
     centre = Utilities::MPI::sum(centre, comm);
     const double peak  = status_bytes("VmHWM");
     const double nodes = setup.solid->node_dof_handler().n_dofs();
+    const double bonds = global_bonds(*setup.solid); // collective
     if (root())
       std::cout << std::setprecision(5) << "solver = " << solver
                 << "\nranks = " << Utilities::MPI::n_mpi_processes(comm)
                 << "\nnodes = " << std::size_t(nodes)
-                << "\nbonds = " << std::size_t(global_bonds(*setup.solid))
+                << "\nbonds = " << std::size_t(bonds)
                 << "\nsetup time = " << setup_time
                 << "\nforce evaluation time = " << t_eval
                 << "\nstatus = " << status << "\nsolve time = " << wall

@@ -51,26 +51,37 @@ def read_piece(path, field):
     return xyz[0::3], xyz[1::3], values
 
 
-pvtu, field, out = sys.argv[1:4]
-title = sys.argv[4] if len(sys.argv) > 4 else field
-xs, ys, vs = [], [], []
-for piece in ET.parse(pvtu).getroot().iter("Piece"):
-    x, y, v = read_piece(Path(pvtu).parent / piece.get("Source"), field)
-    xs += x
-    ys += y
-    vs += v
-width = max(xs) - min(xs)
-height = max(ys) - min(ys)
-fig, ax = plt.subplots(figsize=(6.5, max(2.5, 5.2 * height / width + 1.0)))
-triangulation = mtri.Triangulation(xs, ys)
-contours = ax.tricontourf(triangulation, vs, levels=30, cmap="viridis")
-fig.colorbar(contours, ax=ax, label=field)
-if len(sys.argv) > 8:
-    ax.set_xlim(float(sys.argv[5]), float(sys.argv[6]))
-    ax.set_ylim(float(sys.argv[7]), float(sys.argv[8]))
-ax.set_aspect("equal")
-ax.set_xlabel("x [m]")
-ax.set_ylabel("y [m]")
-ax.set_title(title)
-fig.tight_layout()
-fig.savefig(out, dpi=110)
+def read_record(pvtu, field):
+    """All pieces of a .pvtu record: x, y and the named point field."""
+    xs, ys, vs = [], [], []
+    for piece in ET.parse(pvtu).getroot().iter("Piece"):
+        x, y, v = read_piece(Path(pvtu).parent / piece.get("Source"), field)
+        xs += x
+        ys += y
+        vs += v
+    return xs, ys, vs
+
+
+def main():
+    pvtu, field, out = sys.argv[1:4]
+    title = sys.argv[4] if len(sys.argv) > 4 else field
+    xs, ys, vs = read_record(pvtu, field)
+    width = max(xs) - min(xs)
+    height = max(ys) - min(ys)
+    fig, ax = plt.subplots(figsize=(6.5, max(2.5, 5.2 * height / width + 1.0)))
+    triangulation = mtri.Triangulation(xs, ys)
+    contours = ax.tricontourf(triangulation, vs, levels=30, cmap="viridis")
+    fig.colorbar(contours, ax=ax, label=field)
+    if len(sys.argv) > 8:
+        ax.set_xlim(float(sys.argv[5]), float(sys.argv[6]))
+        ax.set_ylim(float(sys.argv[7]), float(sys.argv[8]))
+    ax.set_aspect("equal")
+    ax.set_xlabel("x [m]")
+    ax.set_ylabel("y [m]")
+    ax.set_title(title)
+    fig.tight_layout()
+    fig.savefig(out, dpi=110)
+
+
+if __name__ == "__main__":
+    main()

@@ -609,6 +609,8 @@ namespace hfpd
     double       time = 0;
     unsigned int step = 0;
     bool         initiated = false;
+    // The notch's own fracture zone; growth beyond it is propagation.
+    const auto notch_extent = fracture_zone_extent();
     write_vtu(0.);
     while (time < end - tiny)
       {
@@ -675,6 +677,9 @@ namespace hfpd
                                          p_crack(time),
                                          p_crack(time) - p_crack(time - dt),
                                          verification);
+            if (extent.first < notch_extent.first - 0.5 * scene.dx ||
+                extent.second > notch_extent.second + 0.5 * scene.dx)
+              sneddon->record_propagation(time, p_crack(time), verification);
           }
         const bool first_growth = solid_report.bonds_broken > 0 && !initiated;
         initiated               = initiated || solid_report.bonds_broken > 0;

@@ -145,6 +145,26 @@ namespace hfpd
 
   template <int dim>
   void
+  SneddonOpening<dim>::record_propagation(const double time,
+                                          const double p,
+                                          CsvFile     &csv)
+  {
+    if (propagation_time >= 0)
+      return;
+    propagation_time     = time;
+    propagation_pressure = p;
+    const double E = prm.material.youngs_modulus, nu = prm.material.poissons_ratio;
+    const double reference =
+      griffith_pressure(E, nu, prm.material.fracture_energy, l_c);
+    std::vector<double> row = {x_c, y_c};
+    if (dim == 3)
+      row.push_back(0.5 * (scene.lower_left[dim - 1] + scene.upper_right[dim - 1]));
+    row.insert(row.end(), {time, p, reference, std::abs(p - reference)});
+    csv.row("propagation_pressure", row);
+  }
+
+  template <int dim>
+  void
   SneddonOpening<dim>::set_final_tips(const double x_min, const double x_max)
   {
     tip_min = x_min;
@@ -180,8 +200,17 @@ namespace hfpd
           << " s; paper 59.235 MPa, Griffith " << std::setprecision(2)
           << griffith / 1e6 << " MPa" << std::endl;
     else
-      out << "  initiation: none up to the end time (Griffith "
+      out << "  initiation: no bond breaks up to the end time (Griffith "
           << std::fixed << std::setprecision(2) << griffith / 1e6 << " MPa)"
+          << std::endl;
+    if (propagation_time >= 0)
+      out << "  propagation (fracture zone beyond the notch): p = "
+          << std::setprecision(3) << propagation_pressure / 1e6
+          << " MPa at t = " << std::setprecision(2) << propagation_time
+          << " s; Griffith " << griffith / 1e6 << " MPa" << std::endl;
+    else if (initiation_time >= 0)
+      out << "  propagation: the fracture zone stays on the notch up to the "
+             "end time"
           << std::endl;
     if (initiation_time >= 0)
       {

@@ -57,6 +57,11 @@ namespace hfpd
     void
     record_initiation(const double time, const double p, const double dp, CsvFile &csv);
 
+    /// The first step in which the fracture zone reaches a cell beyond the
+    /// notch: the row 'propagation_pressure' (reference: Griffith's).
+    void
+    record_propagation(const double time, const double p, CsvFile &csv);
+
     /// The tip positions at the end of the run (x extent of the fracture
     /// zone), for the symmetry check.
     void
@@ -79,6 +84,7 @@ namespace hfpd
     std::vector<Check>  checks;
     double              initiation_time = -1, initiation_pressure = 0,
            initiation_resolution = 0;
+    double propagation_time = -1, propagation_pressure = 0;
     double tip_min = 0, tip_max = 0;
   };
 } // namespace hfpd
