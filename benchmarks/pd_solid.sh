@@ -161,8 +161,10 @@ print(f"| CG iterations nearly flat (per Newton step, 160k within 1.5x of 10k) |
       f"{', '.join(f'{c:g}' for c in cg)} | {verdict(cg[2] <= 1.5 * cg[0])} |")
 if "solve time" in nw:
     peak, solver_part = float(nw["peak memory per node B"]), float(nw["solve memory per node B"])
-    print(f"| <= 6 KB per node with the tangent (160k nodes) | {peak/1000:.1f} KB peak per node, "
-          f"of which tangent + AMG {solver_part/1000:.1f} KB | {verdict(peak <= 6000)} |")
+    without = float(ad["peak memory per node B"]) if "peak memory per node B" in ad else float("nan")
+    print(f"| <= 6 KB per node with the tangent (160k nodes) | {peak/1000:.1f} KB peak per node with "
+          f"the tangent, {without/1000:.1f} KB without (ADR); tangent + AMG {solver_part/1000:.1f} KB "
+          f"| {verdict(peak <= 6000)} |")
 PY
 )
 echo "$out"

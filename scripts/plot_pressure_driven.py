@@ -55,8 +55,24 @@ def wall_time(run):
 fig, ax = plt.subplots(figsize=(6.5, 4.2))
 xs = [l_c * (-1 + 2 * k / 200) for k in range(201)]
 p_check = None
-lines = ["| run | p [MPa] | centre half opening [m] | Sneddon [m] | max abs(u/u_S - 1), abs(x) <= 0.8 l_c | initiation p [MPa] | wall time [s] |",
-         "|---|---|---|---|---|---|---|"]
+lines = ["| run | p [MPa] | centre half opening [m] | Sneddon [m] | max abs(u/u_S - 1), abs(x) <= 0.8 l_c | first bond breaks at p [MPa] | fracture zone beyond the notch at p [MPa] | wall time [s] |",
+         "|---|---|---|---|---|---|---|---|"]
+
+
+def propagation(run):
+    """Crack pressure of the first step with a fracture cell beyond the
+    notch ends x = +-l_c (from statistics.csv)."""
+    path = os.path.join(results, run, "statistics.csv")
+    if not os.path.exists(path):
+        return None
+    for r in csv.DictReader(open(path)):
+        lo, hi = float(r["fracture_zone_x_min"]), float(r["fracture_zone_x_max"])
+        dx = 0.01 if "mesh1" in run else 0.005
+        if hi > l_c + 0.5 * dx or lo < -l_c - 0.5 * dx:
+            return float(r["crack_pressure"])
+    return None
+
+
 for run, label in runs:
     opening = rows(run, "half_opening")
     if not opening:
@@ -73,8 +89,10 @@ for run, label in runs:
                 if abs(x[k]) <= 0.8 * l_c + 1e-9 and ref[k] > 0)
     init = rows(run, "initiation_pressure")
     init_text = f"{float(init[0]['computed']) / 1e6:.3f}" if init else "none"
+    prop = propagation(run)
+    prop_text = f"{prop / 1e6:.3f}" if prop else "none"
     lines.append(f"| {label} | {p / 1e6:.1f} | {u[centre]:.4e} | {ref[centre]:.4e} | "
-                 f"{worst:.4f} | {init_text} | {wall_time(run):.0f} |")
+                 f"{worst:.4f} | {init_text} | {prop_text} | {wall_time(run):.0f} |")
     style = "s--" if "adr" in run else "o-"
     ax.plot(x, u, style, ms=3, label=label)
 if p_check:

@@ -608,9 +608,16 @@ namespace hfpd
     };
     double       time = 0;
     unsigned int step = 0;
-    bool         initiated = false;
-    // The notch's own fracture zone; growth beyond it is propagation.
-    const auto notch_extent = fracture_zone_extent();
+    // The notch: its fracture zone and the initial cracks' ends; a
+    // fracture cell beyond it is propagation.
+    auto notch_extent = fracture_zone_extent();
+    for (const auto &crack : scene.initial_cracks)
+      {
+        notch_extent.first =
+          std::min({notch_extent.first, crack.a[0], crack.b[0]});
+        notch_extent.second =
+          std::max({notch_extent.second, crack.a[0], crack.b[0]});
+      }
     write_vtu(0.);
     while (time < end - tiny)
       {
@@ -681,14 +688,14 @@ namespace hfpd
                 extent.second > notch_extent.second + 0.5 * scene.dx)
               sneddon->record_propagation(time, p_crack(time), verification);
           }
-        const bool first_growth = solid_report.bonds_broken > 0 && !initiated;
-        initiated               = initiated || solid_report.bonds_broken > 0;
         const bool last         = time >= end - tiny;
         const bool sample       = std::any_of(
           prm.output.sample_times.begin(),
           prm.output.sample_times.end(),
           [&](const double t) { return std::abs(t - time) <= tiny; });
-        if (step % prm.output.interval == 0 || last || sample || first_growth)
+        // Every step that breaks bonds is written: the growth happens in few.
+        if (step % prm.output.interval == 0 || last || sample ||
+            solid_report.bonds_broken > 0)
           {
             write_vtu(time);
             if (!is_quiet())

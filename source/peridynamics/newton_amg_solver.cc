@@ -10,6 +10,9 @@
 #include <ml_MultiLevelPreconditioner.h>
 
 #include <cmath>
+#include <chrono>
+#include <iostream>
+static double now(){return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();}
 
 namespace hfpd
 {
@@ -31,22 +34,30 @@ namespace hfpd
                                               solid.communicator());
     std::vector<std::int32_t> columns, slot(solid.n_local_nodes(), -1);
     std::vector<types::global_dof_index> indices;
+    double t0=now(), ta=0, tb=0;
     for (std::size_t i = 0; i < solid.n_owned_nodes(); ++i)
       {
+        double q0=now();
         problem.force_state().tangent_pattern(i, columns, slot);
         indices.clear();
         for (const auto k : columns)
           for (unsigned int e = 0; e < dim; ++e)
             indices.push_back(dim * solid.global_index[k] + e);
         std::sort(indices.begin(), indices.end());
+        double q1=now(); ta+=q1-q0;
         for (unsigned int r = 0; r < dim; ++r)
           pattern.add_entries(dim * solid.global_index[i] + r,
                               indices.begin(),
                               indices.end(),
                               true);
+        tb+=now()-q1;
       }
+    double t1=now();
     pattern.compress();
+    double t2=now();
     matrix.reinit(pattern);
+    double t3=now();
+    std::cerr<<"pattern: rows "<<ta<<" insert "<<tb<<" loop "<<t1-t0<<" compress "<<t2-t1<<" reinit "<<t3-t2<<std::endl;
     has_pattern = true;
   }
 
@@ -58,7 +69,9 @@ namespace hfpd
   {
     const auto &solid  = problem.peridynamic_solid();
     const auto &frozen = problem.frozen();
+    double z0=now();
     matrix             = 0;
+    std::cerr<<"zero "<<now()-z0<<std::endl;
     std::vector<std::int32_t> columns, slot(solid.n_local_nodes(), -1);
     std::vector<double>       blocks, values;
     std::vector<types::global_dof_index> indices;
@@ -67,9 +80,12 @@ namespace hfpd
     const double dx        = solid.scene_of().dx;
     const double reference = problem.force_state().b *
                              std::pow(dx, dim) / (dx * dx);
+    double t0=now(), ta=0;
     for (std::size_t i = 0; i < solid.n_owned_nodes(); ++i)
       {
+        double q0=now();
         problem.force_state().tangent_row(i, columns, blocks, slot);
+        ta+=now()-q0;
         for (unsigned int r = 0; r < dim; ++r)
           {
             const auto row = dim * solid.global_index[i] + r;
@@ -91,7 +107,9 @@ namespace hfpd
             matrix.set(row, indices.size(), indices.data(), values.data());
           }
       }
+    double t1=now();
     matrix.compress(VectorOperation::insert);
+    std::cerr<<"assemble: rows "<<ta<<" loop "<<t1-t0<<" compress "<<now()-t1<<std::endl;
   }
 
   // ML smoothed aggregation with the rigid-body modes as its null space:

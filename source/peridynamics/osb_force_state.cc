@@ -38,6 +38,26 @@ namespace hfpd
     for (std::size_t i = 0; i < m.size(); ++i)
       for (auto k = bonds.offsets[i]; k < bonds.offsets[i + 1]; ++k)
         m[i] += bonds.weighted_volume[k] * bonds.length[k] * bonds.length[k];
+    inv_m.resize(m.size());
+    for (std::size_t i = 0; i < m.size(); ++i)
+      inv_m[i] = m[i] > 0 ? 1. / m[i] : 0.;
+    update_broken_bonds();
+  }
+
+  template <int dim>
+  void
+  OsbForceState<dim>::update_broken_bonds()
+  {
+    const auto &bonds = solid.families();
+    intact_weight.resize(bonds.n_bonds());
+    intact_pair_weight.resize(bonds.n_bonds());
+    for (std::size_t k = 0; k < bonds.n_bonds(); ++k)
+      {
+        const double intact = bonds.broken[k] ? 0. : 1.;
+        intact_weight[k]    = intact * bonds.weighted_volume[k];
+        intact_pair_weight[k] =
+          intact * bonds.weighted_volume[k] / (bonds.length[k] * bonds.length[k]);
+      }
   }
 
   // The bond loops stream through the CSR arrays in node order; the
@@ -60,15 +80,13 @@ namespace hfpd
             double sum = 0;
             for (auto k = bonds.offsets[i]; k < bonds.offsets[i + 1]; ++k)
               {
-                if (bonds.broken[k])
-                  continue;
                 const std::size_t j      = bonds.neighbour[k];
                 double            xi_eta = 0;
                 for (unsigned int e = 0; e < dim; ++e)
                   xi_eta += (x[j][e] - x[i][e]) * (u[dim * j + e] - u[dim * i + e]);
-                sum += bonds.weighted_volume[k] * xi_eta;
+                sum += intact_weight[k] * xi_eta;
               }
-            theta[i] = (m[i] > 0) ? d * sum / m[i] : 0.;
+            theta[i] = d * sum * inv_m[i];
           }
       },
       2000);
@@ -84,33 +102,31 @@ namespace hfpd
     const auto       &x       = solid.position;
     const auto       &V       = solid.volume;
     const std::size_t n_owned = solid.n_owned_nodes();
-    force.assign(dim * n_owned, 0.);
+    force.resize(dim * n_owned);
+    theta_over_m.resize(theta.size());
+    for (std::size_t i = 0; i < theta.size(); ++i)
+      theta_over_m[i] = theta[i] * inv_m[i];
     parallel::apply_to_subranges(
       0,
       n_owned,
       [&](const std::size_t begin, const std::size_t end) {
         for (std::size_t i = begin; i < end; ++i)
           {
-            const double inv_mi     = 1. / m[i];
-            const double theta_m_i  = theta[i] * inv_mi;
-            double       f[dim]     = {};
+            const double inv_mi    = inv_m[i];
+            const double theta_m_i = theta_over_m[i];
+            double       f[dim]    = {};
             for (auto k = bonds.offsets[i]; k < bonds.offsets[i + 1]; ++k)
               {
-                if (bonds.broken[k])
-                  continue;
                 const std::size_t j = bonds.neighbour[k];
-                double            xi[dim], xi_eta = 0, xi_xi = 0;
+                double            xi[dim], xi_eta = 0;
                 for (unsigned int e = 0; e < dim; ++e)
                   {
                     xi[e] = x[j][e] - x[i][e];
                     xi_eta += xi[e] * (u[dim * j + e] - u[dim * i + e]);
-                    xi_xi += xi[e] * xi[e];
                   }
-                const double inv_mj = 1. / m[j];
                 const double s =
-                  bonds.weighted_volume[k] *
-                  (b * (inv_mi + inv_mj) * xi_eta / xi_xi +
-                   c * (theta_m_i + theta[j] * inv_mj));
+                  b * (inv_mi + inv_m[j]) * intact_pair_weight[k] * xi_eta +
+                  c * (theta_m_i + theta_over_m[j]) * intact_weight[k];
                 for (unsigned int e = 0; e < dim; ++e)
                   f[e] += s * xi[e];
               }

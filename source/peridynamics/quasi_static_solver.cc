@@ -235,6 +235,7 @@ namespace hfpd
         total.bonds_broken += broken;
         if (broken == 0)
           break;
+        forces.update_broken_bonds();
         tangent_changed  = true;
         const auto scope = section(timer, "solid: detached nodes");
         update_frozen();

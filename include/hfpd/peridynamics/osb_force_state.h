@@ -37,6 +37,10 @@ namespace hfpd
                   const double                 youngs_modulus,
                   const double                 poissons_ratio);
 
+    /// Refresh the per-bond coefficients after bonds broke.
+    void
+    update_broken_bonds();
+
     /// Dilatation theta of the nodes with families, from @p u (dim values
     /// per local node, halo filled).
     void
@@ -91,7 +95,11 @@ namespace hfpd
 
   private:
     const PeridynamicSolid<dim> &solid;
-    std::vector<double>          m;
+    std::vector<double>          m, inv_m;
+    // Per bond, zero once broken, so that the force loops need neither a
+    // branch nor a division: mu w V_j and mu w V_j/|xi|^2.
+    std::vector<double>         intact_weight, intact_pair_weight;
+    mutable std::vector<double> theta_over_m; // scratch of internal_force
   };
 } // namespace hfpd
 
