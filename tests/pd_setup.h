@@ -12,6 +12,17 @@
 
 #include "tests.h"
 
+/// .prm text of a square box [0, L]^2 with spacing dx.
+inline std::string
+square_box(const double L, const double dx)
+{
+  const std::string l = std::to_string(L);
+  return "subsection Geometry\n set Lower left corner = 0, 0\n"
+         " set Upper right corner = " +
+         l + ", " + l + "\n set Grid spacing dx = " + std::to_string(dx) +
+         "\nend\n";
+}
+
 template <int dim>
 struct PdSetup
 {

@@ -16,9 +16,7 @@ main(int argc, char **argv)
 {
   Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
   std::ofstream                   &log = initlog();
-  PdSetup<2> setup("subsection Geometry\n set Lower left corner = 0, 0\n"
-                   " set Upper right corner = 0.4, 0.4\n"
-                   " set Grid spacing dx = 0.02\nend\n");
+  PdSetup<2> setup(square_box(0.4, 0.02));
   auto        &solid = *setup.solid;
   const double eps = 1e-3, s_c = 0.6e-3, dx = 0.02;
   std::vector<double> u(2 * solid.n_local_nodes(), 0.);

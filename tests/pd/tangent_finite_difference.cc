@@ -19,9 +19,7 @@ main(int argc, char **argv)
 {
   Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
   std::ofstream                   &log = initlog();
-  PdSetup<2> setup("subsection Geometry\n set Lower left corner = 0, 0\n"
-                   " set Upper right corner = 0.2, 0.2\n"
-                   " set Grid spacing dx = 0.02\nend\n"
+  PdSetup<2> setup(square_box(0.2, 0.02) +
                    "subsection Cracks\n"
                    " set Initial cracks = 0.05, 0.11 : 0.2, 0.11\nend\n");
   const auto &solid = *setup.solid;
