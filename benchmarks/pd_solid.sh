@@ -10,13 +10,50 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 export DEAL_II_NUM_THREADS=1 # one rank = one core
-cmake --build build --target pd_solid_benchmark -j2 > /dev/null
-bench=./build/benchmarks/pd_solid_benchmark
-cap=1200 # seconds per solver run; ADR stops (and says so) near the cap
 work=$(mktemp -d)
+# Run a snapshot of the program and the library: another build in build/
+# must not relink libhfpd_lib.so in the middle of the runs (the RUNPATH of
+# the program gives way to LD_LIBRARY_PATH). A copy taken mid-link does not
+# load (exit code 127, not the usage's 1): build and copy again.
+mkdir "$work/bin"
+for try in 1 2 3; do
+  cmake --build build --target pd_solid_benchmark -j2 > /dev/null
+  cp build/benchmarks/pd_solid_benchmark build/libhfpd_lib.so "$work/bin/"
+  rc=0
+  LD_LIBRARY_PATH="$work/bin" "$work/bin/pd_solid_benchmark" > /dev/null 2>&1 || rc=$?
+  [ $rc = 1 ] && break
+done
+export LD_LIBRARY_PATH="$work/bin${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}"
+bench=$work/bin/pd_solid_benchmark
+code="commit $(git rev-parse --short HEAD)$(git diff --quiet HEAD -- source include || echo ' with uncommitted changes in source/ or include/')"
+cap=1200 # seconds per solver run; ADR stops (and says so) near the cap
 machine="$(lscpu | sed -n 's/^Model name: *//p' | head -1), $(nproc) cores, $(free -g | awk '/Mem:/{print $2}') GiB, load average $(cut -d' ' -f1 /proc/loadavg) before the runs"
 start=$(date +%s)
 value() { sed -n "s/^$2 = //p" "$1"; }
+# The VM is shared: each run waits (at most 2 minutes) for the other
+# processes to use less than 0.2 cores, and records how many cores they
+# (and the hypervisor's steal) used during the run: the busy time of
+# /proc/stat less the run's own CPU time, over its wall time.
+hz=$(getconf CLK_TCK)
+busy_jiffies() { awk '/^cpu /{print $2+$3+$4+$7+$8+$9}' /proc/stat; }
+wait_quiet() {
+  local b0 b1
+  for try in $(seq 40); do
+    b0=$(busy_jiffies); sleep 3; b1=$(busy_jiffies)
+    python3 -c "import sys; sys.exit(0 if ($b1-$b0)/$hz/3 < 0.2 else 1)" && return 0
+  done
+  return 0
+}
+run() { # run OUT CMD...: CMD's output to OUT, then "other cores = X"
+  local out=$1 b0 t0 b1 t1 rc=0
+  shift
+  wait_quiet
+  b0=$(busy_jiffies); t0=$(date +%s.%N)
+  /usr/bin/time -f "%U %S" -o "$work/cpu" "$@" > "$out" || rc=$?
+  b1=$(busy_jiffies); t1=$(date +%s.%N)
+  python3 -c "u, s = map(float, open('$work/cpu').read().split()[-2:]); print('other cores = %.2f' % max(0, (($b1-$b0)/$hz - u - s)/($t1-$t0)))" >> "$out"
+  return $rc
+}
 
 # Force evaluations: three runs per case, keep the run with the fastest
 # evaluation (its triad is the bandwidth of that same run).
@@ -24,7 +61,7 @@ for config in "2 1000" "3 35"; do
   for ranks in 1 2; do
     best=""
     for repeat in 1 2 3; do
-      mpirun -np $ranks $bench forces $config > "$work/try"
+      run "$work/try" mpirun -np $ranks $bench forces $config
       t=$(value "$work/try" "force time")
       if [ -z "$best" ] || python3 -c "import sys; sys.exit(0 if $t < $best else 1)"; then
         best=$t
@@ -37,16 +74,15 @@ done
 # Solver runs: one each (the ADR runs dominate the script's time).
 for n in 100 200 400; do
   for solver in newton adr; do
-    timeout $((cap + 300)) mpirun -np 1 $bench solve $solver $n $cap \
-      > "$work/solve_${solver}_$n" ||
+    run "$work/solve_${solver}_$n" timeout $((cap + 300)) mpirun -np 1 $bench solve $solver $n $cap ||
       echo "status = failed or killed (exit $?)" >> "$work/solve_${solver}_$n"
   done
 done
 elapsed=$(( $(date +%s) - start ))
 
-out=$(python3 - "$work" "$machine" "$(date -u +%Y-%m-%d)" "$elapsed" "$cap" <<'PY'
+out=$(python3 - "$work" "$machine" "$(date -u +%Y-%m-%d)" "$elapsed" "$cap" "$code" <<'PY'
 import sys
-work, machine, date, elapsed, cap = sys.argv[1:]
+work, machine, date, elapsed, cap, code = sys.argv[1:]
 
 def read(name):
     d = {}
@@ -59,18 +95,22 @@ def read(name):
 def verdict(ok):
     return "met" if ok else "NOT met"
 
-print(f"Machine: {machine}; {date}; the runs took {elapsed} s. "
+print(f"Machine: {machine}; {date}; {code}; the runs took {elapsed} s. "
       "One force evaluation is OsbForceState::dilatation() (all nodes with "
       "families, halo included) then internal_force() (owned nodes), m = 3, "
-      "one thread per rank, fastest of 10 evaluations in each of three runs; "
+      "one thread per rank, fastest of 10 evaluations in each of three runs "
+      "(each run waits until other processes use < 0.2 cores; the last "
+      "column says how many they used during the kept run); "
       "bonds are those of the owned nodes (each bond counted once per end). "
       "The triad a = b + s c on 2^25 doubles per rank ran in the same process "
       "right after (24 bytes per element, fastest of 10); 'bytes per bond' is "
       "the triad bandwidth over the bond rate: the traffic per bond at which "
-      "the force loops would be bound by memory (they stream about 26 B per "
-      "bond: index, weighted volume and flag, in both loops).\n")
-print("| box | nodes | bonds | 1 rank: bonds/s per core | 2 ranks: bonds/s per core | 2 ranks / 1 rank | triad GB/s (1 rank; 2 ranks) | bytes per bond (1 rank; 2 ranks) | dilatation : internal force [s] (1 rank) |")
-print("|---|---|---|---|---|---|---|---|---|")
+      "the force loops would be bound by memory (the CSR arrays they read "
+      "come to 32 B per bond in the loops of commit 1df4141: the 4 B neighbour "
+      "index and the 8 B intact weight in both, the 8 B pair weight in "
+      "internal_force()).\n")
+print("| box | nodes | bonds | 1 rank: bonds/s per core | 2 ranks: bonds/s per core | 2 ranks / 1 rank | triad GB/s (1 rank; 2 ranks) | bytes per bond (1 rank; 2 ranks) | dilatation : internal force [s] (1 rank) | other processes [cores] (1 rank; 2 ranks) |")
+print("|---|---|---|---|---|---|---|---|---|---|")
 force, notes = {}, []
 for dim, n in (("2", "1000"), ("3", "35")):
     one, two = read(f"forces_{dim}_1"), read(f"forces_{dim}_2")
@@ -82,7 +122,8 @@ for dim, n in (("2", "1000"), ("3", "35")):
           f"{float(two['triad GB/s']):.1f} | "
           f"{float(one['bytes per bond at triad bandwidth']):.0f}; "
           f"{float(two['bytes per bond at triad bandwidth']):.0f} | "
-          f"{float(one['dilatation time']):.3g} : {float(one['internal force time']):.3g} |")
+          f"{float(one['dilatation time']):.3g} : {float(one['internal force time']):.3g} | "
+          f"{one['other cores']}; {two['other cores']} |")
     notes.append(f"{n}^{dim} on 2 ranks: dilatation() also visits the halo nodes' "
                  f"families, {int(two['bonds with halo families'])/int(two['bonds']):.2f}x "
                  f"the bonds; the halo exchange of u (not in the rate) took "
@@ -100,8 +141,8 @@ print(f"\nQuasi-static solve of a 1 m x 1 m plate (plane strain, E = 1 GPa, "
       "particles, families, solver); 'tangent + AMG' is the peak above the "
       "resident set before the solve, which is zero for ADR. centre u_x "
       "compares the two answers (about 5e-5 m).\n")
-print("| nodes | solver | status | wall time [s] | of which [s] | iterations | CG iterations | centre u_x [m] | peak memory [MiB] | peak per node [B] | tangent + AMG per node [B] | time ADR / Newton |")
-print("|---|---|---|---|---|---|---|---|---|---|---|---|")
+print("| nodes | solver | status | wall time [s] | of which [s] | iterations | CG iterations | centre u_x [m] | peak memory [MiB] | peak per node [B] | tangent + AMG per node [B] | time ADR / Newton | other processes [cores] |")
+print("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
 
 def split(s):
     # The solver's "solid: ..." TimerOutput sections, where the library has them.
@@ -122,7 +163,7 @@ for n in ("100", "200", "400"):
         if status == "capped":
             status = f"> cap: |r|/|r_0| = {s['relative residual']}"
         if "solve time" not in s:
-            print(f"| {n}^2 | {solver} | {status} | - | - | - | - | - | - | - | - | - |")
+            print(f"| {n}^2 | {solver} | {status} | - | - | - | - | - | - | - | - | - | {s.get('other cores', '-')} |")
             continue
         ratio = ""
         if solver == "adr" and "solve time" in nw:
@@ -133,7 +174,7 @@ for n in ("100", "200", "400"):
               f"{s['iterations']} | {s['CG iterations'] if solver != 'adr' else '-'} | "
               f"{s['centre u_x']} | {float(s['peak memory MiB']):.0f} | "
               f"{float(s['peak memory per node B']):.0f} | "
-              f"{float(s['solve memory per node B']):.0f} | {ratio} |")
+              f"{float(s['solve memory per node B']):.0f} | {ratio} | {s['other cores']} |")
 
 print("\nAgainst the targets of issue 3:\n")
 print("| target | measured | verdict |")

@@ -1,3 +1,6 @@
+#include <deal.II/base/parallel.h>
+#include <deal.II/base/thread_local_storage.h>
+
 #include <deal.II/lac/solver_control.h>
 #include <deal.II/lac/trilinos_solver.h>
 #include <deal.II/lac/trilinos_sparsity_pattern.h>
@@ -9,10 +12,8 @@
 #include <Teuchos_ParameterList.hpp>
 #include <ml_MultiLevelPreconditioner.h>
 
+#include <algorithm>
 #include <cmath>
-#include <chrono>
-#include <iostream>
-static double now(){return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();}
 
 namespace hfpd
 {
@@ -21,95 +22,155 @@ namespace hfpd
     : problem(problem)
   {}
 
+  namespace
+  {
+    // Nodes whose pattern rows are built in parallel before being inserted
+    // serially (Epetra insertion is not thread-safe): bounds the row buffers
+    // to a few MB while keeping the threads busy.
+    constexpr std::size_t pattern_chunk = 8192;
+  } // namespace
+
+  // Node i couples to the same nodes in each of its dim rows, so one sorted
+  // DoF list serves them all.
   template <int dim>
   void
   NewtonAmgSolver<dim>::make_pattern()
   {
-    const auto &solid  = problem.peridynamic_solid();
-    const auto &owned  = solid.node_dof_handler().locally_owned_dofs();
-    const auto  first  = owned.n_elements() ? owned.nth_index_in_set(0) : 0;
-    owned_dofs         = IndexSet(dim * owned.size());
+    const auto       &solid   = problem.peridynamic_solid();
+    const auto       &forces  = problem.force_state();
+    const std::size_t n_owned = solid.n_owned_nodes();
+    const auto       &owned   = solid.node_dof_handler().locally_owned_dofs();
+    const auto first = owned.n_elements() ? owned.nth_index_in_set(0) : 0;
+    owned_dofs       = IndexSet(dim * owned.size());
     owned_dofs.add_range(dim * first, dim * (first + owned.n_elements()));
-    TrilinosWrappers::SparsityPattern pattern(owned_dofs,
-                                              solid.communicator());
-    std::vector<std::int32_t> columns, slot(solid.n_local_nodes(), -1);
-    std::vector<types::global_dof_index> indices;
-    double t0=now(), ta=0, tb=0;
-    for (std::size_t i = 0; i < solid.n_owned_nodes(); ++i)
+    // Without row lengths, as the length-vector overload of deal.II 9.4.1
+    // reads one entry past its buffer: each row is inserted once, so Epetra
+    // allocates it once anyway.
+    TrilinosWrappers::SparsityPattern pattern(owned_dofs, solid.communicator());
+    Threads::ThreadLocalStorage<std::vector<std::int32_t>> slots(
+      std::vector<std::int32_t>(solid.n_local_nodes(), -1));
+    std::vector<std::vector<types::global_dof_index>> rows(
+      std::min(pattern_chunk, n_owned));
+    for (std::size_t chunk = 0; chunk < n_owned; chunk += pattern_chunk)
       {
-        double q0=now();
-        problem.force_state().tangent_pattern(i, columns, slot);
-        indices.clear();
-        for (const auto k : columns)
-          for (unsigned int e = 0; e < dim; ++e)
-            indices.push_back(dim * solid.global_index[k] + e);
-        std::sort(indices.begin(), indices.end());
-        double q1=now(); ta+=q1-q0;
-        for (unsigned int r = 0; r < dim; ++r)
-          pattern.add_entries(dim * solid.global_index[i] + r,
-                              indices.begin(),
-                              indices.end(),
-                              true);
-        tb+=now()-q1;
+        const std::size_t end = std::min(chunk + pattern_chunk, n_owned);
+        parallel::apply_to_subranges(
+          chunk,
+          end,
+          [&](const std::size_t begin, const std::size_t end) {
+            auto                     &slot = slots.get();
+            std::vector<std::int32_t> columns;
+            for (std::size_t i = begin; i < end; ++i)
+              {
+                forces.tangent_pattern(i, columns, slot);
+                // Sort the nodes, not the dim times as many DoFs.
+                for (auto &k : columns)
+                  k = solid.global_index[k];
+                std::sort(columns.begin(), columns.end());
+                auto &row = rows[i - chunk];
+                row.clear();
+                for (const auto g : columns)
+                  for (unsigned int e = 0; e < dim; ++e)
+                    row.push_back(dim * g + e);
+              }
+          },
+          64);
+        for (std::size_t i = chunk; i < end; ++i)
+          for (unsigned int r = 0; r < dim; ++r)
+            pattern.add_entries(dim * solid.global_index[i] + r,
+                                rows[i - chunk].begin(),
+                                rows[i - chunk].end(),
+                                true);
       }
-    double t1=now();
+    rows = {};
     pattern.compress();
-    double t2=now();
     matrix.reinit(pattern);
-    double t3=now();
-    std::cerr<<"pattern: rows "<<ta<<" insert "<<tb<<" loop "<<t1-t0<<" compress "<<t2-t1<<" reinit "<<t3-t2<<std::endl;
+    // assemble() writes into the rows directly and needs the local column
+    // of each local DoF.
+    const auto &K = matrix.trilinos_matrix();
+    local_column.resize(dim * solid.n_local_nodes());
+    for (std::size_t k = 0; k < solid.n_local_nodes(); ++k)
+      for (unsigned int e = 0; e < dim; ++e)
+        local_column[dim * k + e] =
+          K.LCID(static_cast<int>(dim * solid.global_index[k] + e));
     has_pattern = true;
   }
 
-  // Frozen components get an identity row (scaled like the diagonal) and a
-  // zero column, which keeps K symmetric positive definite.
+  // The pattern is fixed, so the values are written straight into Epetra's
+  // rows (disjoint per node, hence thread-safe) instead of through set(),
+  // which costs a column search per entry and is serial. Frozen components
+  // get an identity row (scaled like the diagonal) and a zero column, which
+  // keeps K symmetric positive definite.
   template <int dim>
   void
   NewtonAmgSolver<dim>::assemble()
   {
-    const auto &solid  = problem.peridynamic_solid();
-    const auto &frozen = problem.frozen();
-    double z0=now();
-    matrix             = 0;
-    std::cerr<<"zero "<<now()-z0<<std::endl;
-    std::vector<std::int32_t> columns, slot(solid.n_local_nodes(), -1);
-    std::vector<double>       blocks, values;
-    std::vector<types::global_dof_index> indices;
+    const auto       &solid   = problem.peridynamic_solid();
+    const auto       &forces  = problem.force_state();
+    const auto       &frozen  = problem.frozen();
+    const std::size_t n_owned = solid.n_owned_nodes();
+    const auto       &owned   = solid.node_dof_handler().locally_owned_dofs();
+    const auto first = owned.n_elements() ? owned.nth_index_in_set(0) : 0;
     // A typical diagonal entry, for the identity rows of nodes without
     // intact bonds: b V_i^2 / dx^2 times the family's weight.
     const double dx        = solid.scene_of().dx;
-    const double reference = problem.force_state().b *
-                             std::pow(dx, dim) / (dx * dx);
-    double t0=now(), ta=0;
-    for (std::size_t i = 0; i < solid.n_owned_nodes(); ++i)
-      {
-        double q0=now();
-        problem.force_state().tangent_row(i, columns, blocks, slot);
-        ta+=now()-q0;
-        for (unsigned int r = 0; r < dim; ++r)
+    const double reference = forces.b * std::pow(dx, dim) / (dx * dx);
+    // Entries that are not written below (broken bonds, frozen rows and
+    // columns) are zero.
+    matrix        = 0;
+    const auto &K = matrix.trilinos_matrix();
+    struct Scratch
+    {
+      std::vector<std::int32_t> columns, slot;
+      std::vector<double>       blocks;
+      // Position in the current row of each local column.
+      std::vector<int> position;
+    };
+    Scratch prototype;
+    prototype.slot.assign(solid.n_local_nodes(), -1);
+    prototype.position.assign(K.NumMyCols(), -1);
+    Threads::ThreadLocalStorage<Scratch> scratch(prototype);
+    parallel::apply_to_subranges(
+      0,
+      n_owned,
+      [&](const std::size_t begin, const std::size_t end) {
+        auto &s = scratch.get();
+        for (std::size_t i = begin; i < end; ++i)
           {
-            const auto row = dim * solid.global_index[i] + r;
-            if (frozen[dim * i + r])
+            forces.tangent_row(i, s.columns, s.blocks, s.slot);
+            for (unsigned int r = 0; r < dim; ++r)
               {
-                const double diagonal = blocks[r * dim + r]; // slot 0 is i
-                matrix.set(row, row, diagonal > 0 ? diagonal : reference);
-                continue;
-              }
-            indices.clear();
-            values.clear();
-            for (std::size_t s = 0; s < columns.size(); ++s)
-              for (unsigned int e = 0; e < dim; ++e)
-                if (!frozen[dim * columns[s] + e])
+                int     n_entries;
+                double *values;
+                int    *indices;
+                K.ExtractMyRowView(dim * (solid.global_index[i] - first) + r,
+                                   n_entries,
+                                   values,
+                                   indices);
+                for (int p = 0; p < n_entries; ++p)
+                  s.position[indices[p]] = p;
+                const auto value = [&](const std::size_t dof) -> double & {
+                  const int column = local_column[dof];
+                  Assert(column >= 0 && indices[s.position[column]] == column,
+                         ExcInternalError());
+                  return values[s.position[column]];
+                };
+                if (frozen[dim * i + r])
                   {
-                    indices.push_back(dim * solid.global_index[columns[s]] + e);
-                    values.push_back(blocks[dim * dim * s + r * dim + e]);
+                    const double diagonal =
+                      s.blocks[r * dim + r]; // slot 0 is i
+                    value(dim * i + r) = diagonal > 0 ? diagonal : reference;
+                    continue;
                   }
-            matrix.set(row, indices.size(), indices.data(), values.data());
+                for (std::size_t c = 0; c < s.columns.size(); ++c)
+                  for (unsigned int e = 0; e < dim; ++e)
+                    if (!frozen[dim * s.columns[c] + e])
+                      value(dim * s.columns[c] + e) =
+                        s.blocks[dim * dim * c + r * dim + e];
+              }
           }
-      }
-    double t1=now();
-    matrix.compress(VectorOperation::insert);
-    std::cerr<<"assemble: rows "<<ta<<" loop "<<t1-t0<<" compress "<<now()-t1<<std::endl;
+      },
+      256);
   }
 
   // ML smoothed aggregation with the rigid-body modes as its null space:

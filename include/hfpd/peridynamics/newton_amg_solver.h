@@ -62,6 +62,9 @@ namespace hfpd
     TrilinosWrappers::SparseMatrix                     matrix;
     std::unique_ptr<TrilinosWrappers::PreconditionAMG> amg;
     std::vector<double>                                null_space;
+    /// Column of DoF dim k + d (k a local node) in the matrix's local
+    /// column numbering, -1 where node k couples to no owned node.
+    std::vector<int>                                   local_column;
     bool                                               has_pattern = false;
   };
 } // namespace hfpd
