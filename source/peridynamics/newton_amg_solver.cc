@@ -27,7 +27,7 @@ namespace hfpd
     // Nodes whose pattern rows are built in parallel before being inserted
     // serially (Epetra insertion is not thread-safe): bounds the row buffers
     // to a few MB while keeping the threads busy.
-    constexpr std::size_t pattern_chunk = 8192;
+    constexpr std::size_t pattern_chunk = 2048;
   } // namespace
 
   // Node i couples to the same nodes in each of its dim rows, so one sorted
@@ -43,9 +43,9 @@ namespace hfpd
     const auto first = owned.n_elements() ? owned.nth_index_in_set(0) : 0;
     owned_dofs       = IndexSet(dim * owned.size());
     owned_dofs.add_range(dim * first, dim * (first + owned.n_elements()));
-    // Without row lengths, as the length-vector overload of deal.II 9.4.1
-    // reads one entry past its buffer: each row is inserted once, so Epetra
-    // allocates it once anyway.
+    // No row lengths: each row is inserted once, so Epetra allocates it once
+    // anyway (and the overload taking a vector of row lengths reads one entry
+    // past its buffer in deal.II 9.4.1).
     TrilinosWrappers::SparsityPattern pattern(owned_dofs, solid.communicator());
     Threads::ThreadLocalStorage<std::vector<std::int32_t>> slots(
       std::vector<std::int32_t>(solid.n_local_nodes(), -1));
@@ -58,18 +58,20 @@ namespace hfpd
           chunk,
           end,
           [&](const std::size_t begin, const std::size_t end) {
-            auto                     &slot = slots.get();
-            std::vector<std::int32_t> columns;
+            auto                                &slot = slots.get();
+            std::vector<std::int32_t>            columns;
+            std::vector<types::global_dof_index> nodes;
             for (std::size_t i = begin; i < end; ++i)
               {
                 forces.tangent_pattern(i, columns, slot);
                 // Sort the nodes, not the dim times as many DoFs.
-                for (auto &k : columns)
-                  k = solid.global_index[k];
-                std::sort(columns.begin(), columns.end());
+                nodes.clear();
+                for (const auto k : columns)
+                  nodes.push_back(solid.global_index[k]);
+                std::sort(nodes.begin(), nodes.end());
                 auto &row = rows[i - chunk];
                 row.clear();
-                for (const auto g : columns)
+                for (const auto g : nodes)
                   for (unsigned int e = 0; e < dim; ++e)
                     row.push_back(dim * g + e);
               }
@@ -82,7 +84,7 @@ namespace hfpd
                                 rows[i - chunk].end(),
                                 true);
       }
-    rows = {};
+    rows = {}; // before the matrix values are allocated
     pattern.compress();
     matrix.reinit(pattern);
     // assemble() writes into the rows directly and needs the local column
@@ -96,11 +98,12 @@ namespace hfpd
     has_pattern = true;
   }
 
-  // The pattern is fixed, so the values are written straight into Epetra's
-  // rows (disjoint per node, hence thread-safe) instead of through set(),
-  // which costs a column search per entry and is serial. Frozen components
-  // get an identity row (scaled like the diagonal) and a zero column, which
-  // keeps K symmetric positive definite.
+  // The pattern is fixed, so the values are written straight into the rows
+  // of the Epetra matrix (as deal.II's clear_row() does), in parallel since
+  // the rows are disjoint, instead of through set(), which is serial and
+  // searches each column in its row. Frozen components get an identity row
+  // (scaled like the diagonal) and a zero column, which keeps K symmetric
+  // positive definite.
   template <int dim>
   void
   NewtonAmgSolver<dim>::assemble()
@@ -140,13 +143,15 @@ namespace hfpd
             forces.tangent_row(i, s.columns, s.blocks, s.slot);
             for (unsigned int r = 0; r < dim; ++r)
               {
-                int     n_entries;
-                double *values;
-                int    *indices;
-                K.ExtractMyRowView(dim * (solid.global_index[i] - first) + r,
-                                   n_entries,
-                                   values,
-                                   indices);
+                int       n_entries;
+                double   *values;
+                int      *indices;
+                const int ierr =
+                  K.ExtractMyRowView(dim * (solid.global_index[i] - first) + r,
+                                     n_entries,
+                                     values,
+                                     indices);
+                AssertThrow(ierr == 0, ExcTrilinosError(ierr));
                 for (int p = 0; p < n_entries; ++p)
                   s.position[indices[p]] = p;
                 const auto value = [&](const std::size_t dof) -> double & {

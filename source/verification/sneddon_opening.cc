@@ -124,6 +124,20 @@ namespace hfpd
   }
 
   template <int dim>
+  std::vector<double>
+  SneddonOpening<dim>::centre_row(const double time,
+                                  const double computed,
+                                  const double reference) const
+  {
+    std::vector<double> row = {x_c, y_c};
+    if (dim == 3)
+      row.push_back(0.5 * (scene.lower_left[dim - 1] + scene.upper_right[dim - 1]));
+    row.insert(row.end(),
+               {time, computed, reference, std::abs(computed - reference)});
+    return row;
+  }
+
+  template <int dim>
   void
   SneddonOpening<dim>::record_initiation(const double time,
                                          const double p,
@@ -136,11 +150,7 @@ namespace hfpd
     initiation_pressure   = p;
     initiation_resolution = dp;
     const double reference = 59.235e6; // the paper's, Sect. 4.3
-    std::vector<double> row = {x_c, y_c};
-    if (dim == 3)
-      row.push_back(0.5 * (scene.lower_left[dim - 1] + scene.upper_right[dim - 1]));
-    row.insert(row.end(), {time, p, reference, std::abs(p - reference)});
-    csv.row("initiation_pressure", row);
+    csv.row("initiation_pressure", centre_row(time, p, reference));
   }
 
   template <int dim>
@@ -156,11 +166,7 @@ namespace hfpd
     const double E = prm.material.youngs_modulus, nu = prm.material.poissons_ratio;
     const double reference =
       griffith_pressure(E, nu, prm.material.fracture_energy, l_c);
-    std::vector<double> row = {x_c, y_c};
-    if (dim == 3)
-      row.push_back(0.5 * (scene.lower_left[dim - 1] + scene.upper_right[dim - 1]));
-    row.insert(row.end(), {time, p, reference, std::abs(p - reference)});
-    csv.row("propagation_pressure", row);
+    csv.row("propagation_pressure", centre_row(time, p, reference));
   }
 
   template <int dim>

@@ -97,8 +97,8 @@ namespace hfpd
       return is_frozen;
     }
 
-    /// Copy the owned entries of @p owned_values (dim per owned node) into
-    /// @p values and fill its halo.
+    /// Fill the halo entries of @p values (dim per local node) from their
+    /// owners, after the owned entries changed.
     void
     set_owned(std::vector<double> &values) const;
 

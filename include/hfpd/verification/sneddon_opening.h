@@ -71,6 +71,12 @@ namespace hfpd
     print_summary(ConditionalOStream &out) const;
 
   private:
+    /// A verification.csv row at the crack's centre.
+    std::vector<double>
+    centre_row(const double time,
+               const double computed,
+               const double reference) const;
+
     struct Check
     {
       double time, pressure;
