@@ -55,18 +55,23 @@ run() { # run OUT CMD...: CMD's output to OUT, then "other cores = X"
   return $rc
 }
 
-# Force evaluations: three runs per case, keep the run with the fastest
-# evaluation (its triad is the bandwidth of that same run).
+# Force evaluations: three clean runs per case (other processes below 0.3
+# cores; at most six tries), keep the fastest evaluation, a clean run before
+# any other (its triad is the bandwidth of that same run).
 for config in "2 1000" "3 35"; do
   for ranks in 1 2; do
-    best=""
-    for repeat in 1 2 3; do
+    best="" best_clean=0 clean=0
+    for try in 1 2 3 4 5 6; do
       run "$work/try" mpirun -np $ranks $bench forces $config
       t=$(value "$work/try" "force time")
-      if [ -z "$best" ] || python3 -c "import sys; sys.exit(0 if $t < $best else 1)"; then
-        best=$t
+      is_clean=$(python3 -c "print(int($(value "$work/try" "other cores") < 0.3))")
+      clean=$((clean + is_clean))
+      if [ -z "$best" ] || [ $is_clean -gt $best_clean ] ||
+         { [ $is_clean = $best_clean ] && python3 -c "import sys; sys.exit(0 if $t < $best else 1)"; }; then
+        best=$t best_clean=$is_clean
         cp "$work/try" "$work/forces_${config% *}_$ranks"
       fi
+      [ $clean -ge 3 ] && break
     done
   done
 done
@@ -92,14 +97,19 @@ def read(name):
             d[k] = v
     return d
 
-def verdict(ok):
-    return "met" if ok else "NOT met"
+def verdict(ok, *runs):
+    # A run that shared the machine is named: its verdict is not clean.
+    busy = [float(r["other cores"]) for r in runs if float(r.get("other cores", 0)) >= 0.3]
+    note = (f" (other processes used {max(busy):.2f} cores during a run: "
+            "not a clean measurement)") if busy else ""
+    return ("met" if ok else "NOT met") + note
 
 print(f"Machine: {machine}; {date}; {code}; the runs took {elapsed} s. "
       "One force evaluation is OsbForceState::dilatation() (all nodes with "
       "families, halo included) then internal_force() (owned nodes), m = 3, "
       "one thread per rank, fastest of 10 evaluations in each of three runs "
-      "(each run waits until other processes use < 0.2 cores; the last "
+      "during which other processes used < 0.3 cores (at most six tries; "
+      "each run first waits up to 2 min for them to use < 0.2 cores; the last "
       "column says how many they used during the kept run); "
       "bonds are those of the owned nodes (each bond counted once per end). "
       "The triad a = b + s c on 2^25 doubles per rank ran in the same process "
@@ -111,12 +121,13 @@ print(f"Machine: {machine}; {date}; {code}; the runs took {elapsed} s. "
       "internal_force()).\n")
 print("| box | nodes | bonds | 1 rank: bonds/s per core | 2 ranks: bonds/s per core | 2 ranks / 1 rank | triad GB/s (1 rank; 2 ranks) | bytes per bond (1 rank; 2 ranks) | dilatation : internal force [s] (1 rank) | other processes [cores] (1 rank; 2 ranks) |")
 print("|---|---|---|---|---|---|---|---|---|---|")
-force, notes = {}, []
+force, notes, runs = {}, [], {}
 for dim, n in (("2", "1000"), ("3", "35")):
     one, two = read(f"forces_{dim}_1"), read(f"forces_{dim}_2")
     r1 = float(one["bonds per second"])
     r2 = float(two["bonds per second"])
     force[dim] = (r1, r2)
+    runs[dim] = (one, two)
     print(f"| {n}^{dim} | {one['nodes']} | {one['bonds']} | {r1/1e6:.0f} M | "
           f"{r2/2e6:.0f} M | {r2/r1:.2f}x | {float(one['triad GB/s']):.1f}; "
           f"{float(two['triad GB/s']):.1f} | "
@@ -180,17 +191,19 @@ print("\nAgainst the targets of issue 3:\n")
 print("| target | measured | verdict |")
 print("|---|---|---|")
 r1, r2 = force["2"]
-print(f"| 2D force evaluation >= 250 M bonds/s per core | {r1/1e6:.0f} M (1 rank) | {verdict(r1 >= 250e6)} |")
-print(f"| 2D on 2 cores >= 1.7x one core | {r2/r1:.2f}x | {verdict(r2 >= 1.7 * r1)} |")
+one, two = runs["2"]
+print(f"| 2D force evaluation >= 250 M bonds/s per core | {r1/1e6:.0f} M (1 rank) | {verdict(r1 >= 250e6, one)} |")
+print(f"| 2D on 2 cores >= 1.7x one core | {r2/r1:.2f}x | {verdict(r2 >= 1.7 * r1, one, two)} |")
 r1, r2 = force["3"]
-print(f"| 3D force evaluation >= 120 M bonds/s per core | {r1/1e6:.0f} M (1 rank) | {verdict(r1 >= 120e6)} |")
+one, two = runs["3"]
+print(f"| 3D force evaluation >= 120 M bonds/s per core | {r1/1e6:.0f} M (1 rank) | {verdict(r1 >= 120e6, one)} |")
 nw, ad = solves[("newton", "400")], solves[("adr", "400")]
 if "solve time" in nw and "solve time" in ad:
     ratio = float(ad["solve time"]) / float(nw["solve time"])
     capped = ad.get("status") != "converged"
     print(f"| Newton-AMG >= 5x faster than ADR at 160k nodes | {'> ' if capped else ''}{ratio:.1f}x "
           f"({float(nw['solve time']):.1f} s against {float(ad['solve time']):.1f} s) | "
-          f"{verdict(ratio >= 5) if (ratio >= 5 or not capped) else 'unknown (ADR capped)'} |")
+          f"{verdict(ratio >= 5, nw, ad) if (ratio >= 5 or not capped) else 'unknown (ADR capped)'} |")
 else:
     print("| Newton-AMG >= 5x faster than ADR at 160k nodes | a run failed | NOT met |")
 # "Nearly flat": CG iterations per Newton step at 160k within 1.5x of 10k.

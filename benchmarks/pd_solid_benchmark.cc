@@ -28,7 +28,6 @@
 #include <fstream>
 #include <iomanip>
 #include <iostream>
-#include <limits>
 #include <memory>
 #include <sstream>
 #include <string>
@@ -110,37 +109,37 @@ namespace
       solid = std::make_unique<hfpd::PeridynamicSolid<dim>>(scene, dofs, comm);
       solid->setup(true);
     }
-    ParameterHandler                                handler;
-    hfpd::Parameters                                prm;
-    hfpd::Scene<dim>                                scene;
-    parallel::distributed::Triangulation<dim>       tria;
-    FE_Q<dim>                                       fe;
-    DoFHandler<dim>                                 dofs;
-    std::unique_ptr<hfpd::PeridynamicSolid<dim>>    solid;
+    ParameterHandler                             handler;
+    hfpd::Parameters                             prm;
+    hfpd::Scene<dim>                             scene;
+    parallel::distributed::Triangulation<dim>    tria;
+    FE_Q<dim>                                    fe;
+    DoFHandler<dim>                              dofs;
+    std::unique_ptr<hfpd::PeridynamicSolid<dim>> solid;
   };
 
   template <int dim>
   void
   forces(const unsigned int n)
   {
-    Timer              setup_timer;
-    Setup<dim>         setup(box_prm(dim, n));
-    const double       setup_time = max_over_ranks(setup_timer.wall_time());
-    const auto        &solid      = *setup.solid;
+    Timer        setup_timer;
+    Setup<dim>   setup(box_prm(dim, n));
+    const double setup_time = max_over_ranks(setup_timer.wall_time());
+    const auto  &solid      = *setup.solid;
     hfpd::OsbForceState<dim> osb(solid,
                                  setup.prm.material.youngs_modulus,
                                  setup.prm.material.poissons_ratio);
-    // A smooth but non-affine field on every local node, halo included: a
-    // function of the position needs no halo exchange, and an affine field
-    // could let a clever compiler or branch predictor see nothing special
-    // anyway -- the bond loops do the same work for any u.
+    // A smooth, non-affine u on every local node: as a function of the
+    // position it needs no halo exchange. The loops do the same work for
+    // any u; a non-trivial one just gives a meaningful checksum.
     std::vector<double> u(dim * solid.n_local_nodes()), theta, f;
     for (std::size_t i = 0; i < solid.n_local_nodes(); ++i)
       for (unsigned int d = 0; d < dim; ++d)
         {
           const auto &x = solid.position[i];
           u[dim * i + d] =
-            1e-4 * std::sin(3.1 * x[0] + 1.7 * d) * std::cos(2.3 * x[1] + 0.4 * d) +
+            1e-4 * std::sin(3.1 * x[0] + 1.7 * d) *
+              std::cos(2.3 * x[1] + 0.4 * d) +
             (dim == 3 ? 1e-4 * std::sin(1.9 * x[dim - 1] + d) : 0.);
         }
 
@@ -155,8 +154,8 @@ namespace
         const double t_dil = timer.wall_time();
         osb.internal_force(u, theta, f);
         const double t_all = timer.wall_time();
-        best       = std::min(best, max_over_ranks(t_all));
-        best_dil   = std::min(best_dil, max_over_ranks(t_dil));
+        best               = std::min(best, max_over_ranks(t_all));
+        best_dil           = std::min(best_dil, max_over_ranks(t_dil));
         best_force = std::min(best_force, max_over_ranks(t_all - t_dil));
       }
     // The halo exchange of u that precedes each evaluation in a solve: not
@@ -192,19 +191,19 @@ namespace
       }
     checksum += a[length / 3]; // keeps the triad from being optimised away
 
-    const unsigned int ranks = Utilities::MPI::n_mpi_processes(comm);
-    const double bonds     = global_bonds(solid);
-    const double with_halo = solid.n_global_bonds();
-    const double nodes = solid.node_dof_handler().n_dofs();
-    const double gb_s  = ranks * 24. * length / t_triad / 1e9;
+    const unsigned int ranks     = Utilities::MPI::n_mpi_processes(comm);
+    const double       bonds     = global_bonds(solid);
+    const double       with_halo = solid.n_global_bonds();
+    const double       nodes     = solid.node_dof_handler().n_dofs();
+    const double       gb_s      = ranks * 24. * length / t_triad / 1e9;
     if (root())
-      std::cout << std::setprecision(5) << "dim = " << dim << "\nranks = " << ranks
+      std::cout << std::setprecision(5) << "dim = " << dim
+                << "\nranks = " << ranks
                 << "\nthreads per rank = " << MultithreadInfo::n_threads()
                 << "\nnodes = " << std::size_t(nodes)
                 << "\nbonds = " << std::size_t(bonds)
                 << "\nbonds with halo families = " << std::size_t(with_halo)
-                << "\nsetup time = " << setup_time
-                << "\nforce time = " << best
+                << "\nsetup time = " << setup_time << "\nforce time = " << best
                 << "\ndilatation time = " << best_dil
                 << "\ninternal force time = " << best_force
                 << "\nhalo exchange time = " << best_halo
@@ -212,8 +211,8 @@ namespace
                 << "\nbonds per second per rank = " << bonds / best / ranks
                 << "\ntriad GB/s = " << gb_s
                 << "\nbytes per bond at triad bandwidth = "
-                << gb_s * 1e9 / (bonds / best)
-                << "\nchecksum = " << checksum << std::endl;
+                << gb_s * 1e9 / (bonds / best) << "\nchecksum = " << checksum
+                << std::endl;
   }
 
   void
@@ -259,9 +258,9 @@ namespace
     sections.reset(); // only the solve's sections
     const double rss_before = status_bytes("VmRSS");
     MPI_Barrier(comm);
-    Timer                                     timer;
-    hfpd::QuasiStaticSolver<2>::Report        report;
-    std::string                               status = "converged";
+    Timer                              timer;
+    hfpd::QuasiStaticSolver<2>::Report report;
+    std::string                        status = "converged";
     try
       {
         report = qs.solve_without_breaking(0, 0.);
@@ -278,16 +277,16 @@ namespace
         if (root())
           std::cout << "message = " << message << "\n";
       }
-    const double wall  = max_over_ranks(timer.wall_time());
+    const double wall = max_over_ranks(timer.wall_time());
     // u_x at the node nearest the centre (about 5e-5, the uniform bar's):
     // the two solvers' answers at the same tolerance can be compared.
-    const double     x_c = ((n - 1) / 2) * setup.scene.dx;
-    double           centre = 0;
+    const double x_c    = ((n - 1) / 2) * setup.scene.dx;
+    double       centre = 0;
     for (std::size_t i = 0; i < setup.solid->n_owned_nodes(); ++i)
       if (setup.solid->position[i].distance(Point<2>(x_c, x_c)) <
           1e-3 * setup.scene.dx)
         centre = qs.displacement()[2 * i];
-    centre = Utilities::MPI::sum(centre, comm);
+    centre             = Utilities::MPI::sum(centre, comm);
     const double peak  = status_bytes("VmHWM");
     const double nodes = setup.solid->node_dof_handler().n_dofs();
     const double bonds = global_bonds(*setup.solid); // collective
@@ -325,7 +324,7 @@ main(int argc, char **argv)
   // One thread per rank: the script runs one rank per core, so TBB threads
   // would only compete with the other rank.
   Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
-  const std::string mode = argc > 1 ? argv[1] : "";
+  const std::string                mode = argc > 1 ? argv[1] : "";
   try
     {
       if (mode == "forces" && argc == 4)

@@ -348,7 +348,9 @@ namespace hfpd
   types::global_dof_index
   PeridynamicSolid<dim>::n_global_bonds() const
   {
-    return Utilities::MPI::sum<types::global_dof_index>(bonds.n_bonds(), comm);
+    // Owned families only: the halo's families are copies of other ranks'.
+    return Utilities::MPI::sum<types::global_dof_index>(
+      bonds.offsets[n_owned_nodes()], comm);
   }
 
   template class PeridynamicSolid<2>;
