@@ -44,7 +44,7 @@ namespace hfpd
   }
 
   template <int dim>
-  typename AdrSolver<dim>::Result
+  SolidSolveResult
   AdrSolver<dim>::solve(std::vector<double> &u,
                         const double         scale,
                         const unsigned int   step,
@@ -58,19 +58,11 @@ namespace hfpd
     if (problem.tangent_changed || density.empty())
       compute_density();
 
-    Result              result;
+    SolidSolveResult    result;
     std::vector<double> r, r_old, v(n, 0.);
     result.residual = problem.residual(u, r);
     while (result.residual > tol * scale)
       {
-        if (result.iterations == problem.parameters().solid.max_adr_iterations)
-          throw NumericalError(
-            "solid (ADR), step " + std::to_string(step) + ", t = " +
-            std::to_string(t) + ": |r|/|r_0| = " +
-            std::to_string(result.residual / scale) + " after " +
-            std::to_string(result.iterations) +
-            " iterations ('Solid/Maximum ADR iterations'); tolerance " +
-            std::to_string(tol) + ".");
         double c = 0;
         if (result.iterations > 0)
           {
@@ -102,10 +94,14 @@ namespace hfpd
         r_old = r;
         ++result.iterations;
         result.residual = problem.residual(u, r);
-        if (!std::isfinite(result.residual))
-          throw NumericalError("solid (ADR), step " + std::to_string(step) +
-                               ", t = " + std::to_string(t) +
-                               ": the residual is not finite.");
+        check_solid_iteration("ADR",
+                              result,
+                              problem.parameters().solid.max_adr_iterations,
+                              "Solid/Maximum ADR iterations",
+                              scale,
+                              tol,
+                              step,
+                              t);
       }
     return result;
   }

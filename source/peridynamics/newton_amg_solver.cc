@@ -238,7 +238,7 @@ namespace hfpd
   }
 
   template <int dim>
-  typename NewtonAmgSolver<dim>::Result
+  SolidSolveResult
   NewtonAmgSolver<dim>::solve(std::vector<double> &u,
                               const double         scale,
                               const unsigned int   step,
@@ -247,19 +247,11 @@ namespace hfpd
     const auto       &solid   = problem.peridynamic_solid();
     const std::size_t n_owned = solid.n_owned_nodes();
     const double      tol     = problem.parameters().solid.residual_tolerance;
-    Result            result;
+    SolidSolveResult  result;
     std::vector<double> r;
     result.residual = problem.residual(u, r);
     while (result.residual > tol * scale)
       {
-        if (result.iterations == problem.parameters().solid.max_newton_iterations)
-          throw NumericalError(
-            "solid (Newton), step " + std::to_string(step) + ", t = " +
-            std::to_string(t) + ": |r|/|r_0| = " +
-            std::to_string(result.residual / scale) + " after " +
-            std::to_string(result.iterations) +
-            " Newton steps ('Solid/Maximum Newton iterations'); tolerance " +
-            std::to_string(tol) + ".");
         if (!has_pattern)
           {
             const auto scope = section(problem.timer, "solid: tangent pattern");
@@ -309,10 +301,14 @@ namespace hfpd
         problem.set_owned(u);
         ++result.iterations;
         result.residual = problem.residual(u, r);
-        if (!std::isfinite(result.residual))
-          throw NumericalError("solid (Newton), step " + std::to_string(step) +
-                               ", t = " + std::to_string(t) +
-                               ": the residual is not finite.");
+        check_solid_iteration("Newton",
+                              result,
+                              problem.parameters().solid.max_newton_iterations,
+                              "Solid/Maximum Newton iterations",
+                              scale,
+                              tol,
+                              step,
+                              t);
       }
     return result;
   }

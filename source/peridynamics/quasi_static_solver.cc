@@ -18,6 +18,30 @@ namespace hfpd
                       std::sqrt(5 * Gc / (6 * E * delta));
   }
 
+  void
+  check_solid_iteration(const std::string      &solver,
+                        const SolidSolveResult &result,
+                        const unsigned int      max_iterations,
+                        const std::string      &entry,
+                        const double            scale,
+                        const double            tolerance,
+                        const unsigned int      step,
+                        const double            t)
+  {
+    const std::string where = "solid (" + solver + "), step " +
+                              std::to_string(step) + ", t = " +
+                              std::to_string(t) + ": ";
+    if (!std::isfinite(result.residual))
+      throw NumericalError(where + "the residual is not finite.");
+    if (result.iterations >= max_iterations &&
+        result.residual > tolerance * scale)
+      throw NumericalError(where + "|r|/|r_0| = " +
+                           std::to_string(result.residual / scale) +
+                           " after " + std::to_string(result.iterations) +
+                           " iterations ('" + entry + "'); tolerance " +
+                           std::to_string(tolerance) + ".");
+  }
+
   template <int dim>
   QuasiStaticSolver<dim>::QuasiStaticSolver(PeridynamicSolid<dim> &solid,
                                             const Parameters      &prm)

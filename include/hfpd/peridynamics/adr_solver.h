@@ -22,14 +22,8 @@ namespace hfpd
   public:
     explicit AdrSolver(QuasiStaticSolver<dim> &problem);
 
-    struct Result
-    {
-      unsigned int iterations = 0;
-      double       residual   = 0;
-    };
-
     /// Iterate from @p u until |r| <= tolerance * @p scale.
-    Result
+    SolidSolveResult
     solve(std::vector<double> &u,
           const double         scale,
           const unsigned int   step,

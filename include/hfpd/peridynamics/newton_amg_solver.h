@@ -31,15 +31,8 @@ namespace hfpd
   public:
     explicit NewtonAmgSolver(QuasiStaticSolver<dim> &problem);
 
-    struct Result
-    {
-      unsigned int iterations        = 0;
-      unsigned int linear_iterations = 0;
-      double       residual          = 0;
-    };
-
     /// Newton steps from @p u until |r| <= tolerance * @p scale.
-    Result
+    SolidSolveResult
     solve(std::vector<double> &u,
           const double         scale,
           const unsigned int   step,

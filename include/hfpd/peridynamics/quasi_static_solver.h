@@ -18,6 +18,28 @@ namespace hfpd
 {
   using namespace dealii;
 
+  /// What one Newton or ADR solve did.
+  struct SolidSolveResult
+  {
+    unsigned int iterations        = 0;
+    unsigned int linear_iterations = 0; // CG (Newton only)
+    double       residual          = 0; // |r| at the end
+  };
+
+  /// The checks both solvers make each iteration: stop with NumericalError
+  /// (naming @p solver, @p step and @p t) when the residual is not finite,
+  /// or when @p result has used up @p max_iterations (entry @p entry)
+  /// without reaching tolerance * scale.
+  void
+  check_solid_iteration(const std::string      &solver,
+                        const SolidSolveResult &result,
+                        const unsigned int      max_iterations,
+                        const std::string      &entry,
+                        const double            scale,
+                        const double            tolerance,
+                        const unsigned int      step,
+                        const double            t);
+
   template <int dim>
   class NewtonAmgSolver;
   template <int dim>
