@@ -85,6 +85,9 @@ namespace hfpd
         quasi_static = std::make_unique<QuasiStaticSolver<dim>>(*solid, prm);
         quasi_static->timer = &timer;
       }
+    if (prm.scene.kind == "consolidation")
+      consolidation = std::make_unique<MonolithicConsolidation<dim>>(
+        flow, *quasi_static, prm);
     properties_changed =
       coupling.update(flow.dof_handler(), solid ? &node_damage : nullptr);
 
@@ -131,6 +134,15 @@ namespace hfpd
           throw InputError("entry 'Verification/Exact solution' = 'sneddon' "
                            "needs 'Scene/Kind' = pressure driven.");
         sneddon = std::make_unique<SneddonOpening<dim>>(scene, prm);
+        return;
+      }
+    if (prm.verification.exact_solution == "1d consolidation")
+      {
+        column = std::make_unique<OneDimensionalConsolidation<dim>>(scene, prm);
+        column_pressure_points = std::make_unique<PointEvaluator<dim>>(
+          flow.dof_handler(), column->pressure_points());
+        column_displacement_points = std::make_unique<PointEvaluator<dim>>(
+          flow.dof_handler(), column->displacement_points());
         return;
       }
     if (scene.initial_cracks.empty())
@@ -192,10 +204,12 @@ namespace hfpd
                     std::string("step,time,dt,linear_iterations,p_min,p_max,"
                                 "injected_volume,boundary_inflow_volume,"
                                 "stored_volume,mass_balance_error") +
-                      (quasi_static ?
+                      (prm.scene.kind == "pressure driven" ?
                          ",crack_pressure,solid_solves,solid_iterations,"
                          "solid_cg_iterations,bonds_broken,frozen_nodes,"
                          "fracture_zone_x_min,fracture_zone_x_max" :
+                       prm.scene.kind == "consolidation" ?
+                         ",skeleton_volume_change,residual_u,residual_p" :
                          ""),
                     root);
     std::string header = "time";
@@ -217,6 +231,27 @@ namespace hfpd
                         root);
   }
 
+  // The displacement as dim scalar Q1 fields u_x, u_y(, u_z): the nodes'
+  // DoF indices are the scalar Q1 ones.
+  template <int dim>
+  TrilinosWrappers::MPI::Vector
+  HydraulicFractureProblem<dim>::displacement_component(
+    const unsigned int d) const
+  {
+    const auto                   &u = quasi_static->displacement();
+    TrilinosWrappers::MPI::Vector owned(flow.dof_handler().locally_owned_dofs(),
+                                        comm);
+    for (std::size_t i = 0; i < solid->n_owned_nodes(); ++i)
+      owned[solid->global_index[i]] = u[dim * i + d];
+    owned.compress(VectorOperation::insert);
+    TrilinosWrappers::MPI::Vector ghosted(
+      flow.dof_handler().locally_owned_dofs(),
+      flow.locally_relevant_dofs(),
+      comm);
+    ghosted = owned;
+    return ghosted;
+  }
+
   // @sect4{Mesh and node fields for ParaView}
   template <int dim>
   void
@@ -230,24 +265,11 @@ namespace hfpd
     data_out.add_data_vector(flow.pressure(), "pressure");
     if (solid)
       data_out.add_data_vector(node_damage, "node_damage");
-    // The displacement as dim scalar Q1 fields u_x, u_y(, u_z) (the nodes'
-    // DoF indices are the scalar Q1 ones).
     std::vector<TrilinosWrappers::MPI::Vector> displacement;
     if (quasi_static)
       {
-        const auto &u = quasi_static->displacement();
         for (unsigned int d = 0; d < dim; ++d)
-          {
-            TrilinosWrappers::MPI::Vector owned(
-              flow.dof_handler().locally_owned_dofs(), comm);
-            for (std::size_t i = 0; i < solid->n_owned_nodes(); ++i)
-              owned[solid->global_index[i]] = u[dim * i + d];
-            owned.compress(VectorOperation::insert);
-            displacement.emplace_back(flow.dof_handler().locally_owned_dofs(),
-                                      flow.locally_relevant_dofs(),
-                                      comm);
-            displacement.back() = owned;
-          }
+          displacement.push_back(displacement_component(d));
         for (unsigned int d = 0; d < dim; ++d)
           data_out.add_data_vector(displacement[d],
                                    std::string("u_") + "xyz"[d]);
@@ -317,7 +339,8 @@ namespace hfpd
   {
     injected += report.injected;
     boundary_inflow += report.boundary_inflow;
-    stored += report.stored_change;
+    // Pores and crack (S), and the skeleton's deformation (Q^T du).
+    stored += report.stored_change + report.skeleton_change;
     const double scale =
       std::max({std::abs(stored),
                 std::abs(injected) + std::abs(boundary_inflow),
@@ -364,13 +387,23 @@ namespace hfpd
       if (is_now(prm.output.sample_times[k]))
         for (unsigned int l = 0; l < line_evaluators.size(); ++l)
           {
+            // With a solid, the displacement along the line too.
+            std::vector<std::vector<double>> u_values;
+            std::string                      u_header;
+            if (quasi_static)
+              for (unsigned int d = 0; d < dim; ++d)
+                {
+                  u_values.push_back(
+                    line_evaluators[l]->evaluate(displacement_component(d)));
+                  u_header += std::string(",u_") + "xyz"[d];
+                }
             CsvFile     file;
             std::string header;
             for (unsigned int d = 0; d < dim; ++d)
               header += std::string(1, "xyz"[d]) + ",";
             file.open(output_dir + "/sample_line_" + std::to_string(l) +
                         "_time_" + std::to_string(k) + ".csv",
-                      header + "arc_length,pressure",
+                      header + "arc_length,pressure" + u_header,
                       root);
             const auto &points = line_evaluators[l]->points();
             const auto  values = line_evaluators[l]->evaluate(flow.pressure());
@@ -381,6 +414,8 @@ namespace hfpd
                   row.push_back(points[i][d]);
                 row.push_back(points[i].distance(points[0]));
                 row.push_back(values[i]);
+                for (const auto &u : u_values)
+                  row.push_back(u[i]);
                 file.row(row);
               }
           }
@@ -446,7 +481,7 @@ namespace hfpd
       stops.push_back(t);
     for (const auto &v : verification_times)
       stops.push_back(v.time);
-    if (sneddon)
+    if (sneddon || column)
       for (const double t : prm.verification.check_times)
         stops.push_back(t);
     if (prm.time.refined_time_step > 0 && prm.time.refine_after > 0 &&
@@ -716,6 +751,83 @@ namespace hfpd
       }
   }
 
+  // @sect4{The consolidation scene (paper Sect. 3.4.1, Ex. 1)}
+  //
+  // The skeleton and the pore fluid in one system each step
+  // (MonolithicConsolidation). The loads act from t = 0+: the first solve
+  // is the undrained response (dt = 0, no time for the fluid to move), the
+  // state from which the theta scheme starts. Bonds do not break.
+  template <int dim>
+  void
+  HydraulicFractureProblem<dim>::run_consolidation()
+  {
+    const std::vector<double> stops = stop_times();
+    const double              end   = prm.time.end_time;
+    const double              tiny  = 1e-9 * prm.time.time_step;
+    const auto                step_once =
+      [&](const double time, const double dt, const unsigned int step) {
+        TimerOutput::Scope t(timer, "consolidation step (u-p solve)");
+        try
+          {
+            return consolidation->advance(
+              time, dt, coupling, properties_changed, step);
+          }
+        catch (const NumericalError &e)
+          {
+            std::ostringstream s;
+            s << "step " << step << ": " << e.what();
+            throw NumericalError(s.str());
+          }
+      };
+    const auto record = [&](const unsigned int step,
+                            const double       time,
+                            const double       dt,
+                            const auto        &report) {
+      record_step(step,
+                  time,
+                  dt,
+                  report.flow,
+                  {report.flow.skeleton_change,
+                   report.residual_u,
+                   report.residual_p});
+      record_samples(time);
+      if (column)
+        for (const double t : prm.verification.check_times)
+          if (std::abs(t - time) <= tiny)
+            column->record(
+              time,
+              column_pressure_points->evaluate(flow.pressure()),
+              column_displacement_points->evaluate(displacement_component(0)),
+              verification);
+    };
+
+    double       time = 0;
+    unsigned int step = 0;
+    record(step, time, 0., step_once(time, 0., step));
+    properties_changed = false;
+    write_vtu(0.);
+    while (time < end - tiny)
+      {
+        const double dt     = step_size(time, stops);
+        const auto   report = step_once(time, dt, step + 1);
+        time = (std::abs(time + dt - end) <= tiny) ? end : time + dt;
+        ++step;
+        record(step, time, dt, report);
+        const bool last = time >= end - tiny;
+        if (step % prm.output.interval == 0 || last)
+          {
+            write_vtu(time);
+            if (!is_quiet())
+              pcout << "step " << std::setw(6) << step << "  t = "
+                    << std::scientific << std::setprecision(4) << time
+                    << " s  u-p solves " << report.iterations << ", |r_u| "
+                    << std::setprecision(2) << report.residual_u << ", |r_p| "
+                    << report.residual_p << std::endl;
+            pcout.get_stream().unsetf(std::ios_base::floatfield);
+          }
+      }
+  }
+
   // @sect4{run()}
   template <int dim>
   void
@@ -738,9 +850,13 @@ namespace hfpd
       run_flow_only();
     else if (prm.scene.kind == "pressure driven")
       run_pressure_driven();
+    else if (prm.scene.kind == "consolidation")
+      run_consolidation();
     print_verification_summary();
     if (sneddon)
       sneddon->print_summary(pcout);
+    if (column)
+      column->print_summary(pcout);
     if (prm.output.timing)
       {
         timer.print_wall_time_statistics(comm);

@@ -20,10 +20,11 @@ namespace hfpd
   const std::vector<std::string> &
   scene_kinds()
   {
-    // The selection is by name so that later scene kinds (consolidation,
-    // pressure driven, fluid driven) are added here and in
-    // HydraulicFractureProblem::run() without renumbering anything.
+    // The selection is by name so that later scene kinds (fluid driven)
+    // are added here and in HydraulicFractureProblem::run() without
+    // renumbering anything.
     static const std::vector<std::string> kinds = {"flow only",
+                                                   "consolidation",
                                                    "pressure driven"};
     return kinds;
   }
@@ -59,7 +60,13 @@ namespace hfpd
                       Selection(selection_of(scene_kinds())),
                       "Which physics the scene solves. 'flow only': Darcy "
                       "flow of the pore fluid in a fixed (possibly cracked) "
-                      "skeleton; cracks enter through PD damage.");
+                      "skeleton; cracks enter through PD damage. "
+                      "'consolidation': the PD skeleton and the pore fluid "
+                      "coupled both ways (Biot), solved monolithically (u-p, "
+                      "theta scheme, paper Sect. 3.4.1); no bonds break. "
+                      "'pressure driven': a prescribed crack pressure, the "
+                      "fluid seeping into the rock, and the quasi-static PD "
+                      "solid breaking bonds (paper Sect. 4.3).");
     prm.declare_entry("Output directory",
                       "hfpd-results",
                       Anything(),
@@ -383,6 +390,18 @@ namespace hfpd
       "2016), CG preconditioned by ML multigrid with the rigid-body modes; "
       "'adr': adaptive dynamic relaxation (Kilic and Madenci 2010), the "
       "paper's method, much slower.");
+    prm.declare_entry(
+      "Pore pressure force",
+      "peridynamic",
+      Selection("peridynamic|finite element"),
+      "How the pore pressure loads the skeleton. 'peridynamic': the paper's "
+      "pore-pressure state (Eq. 1.17, d alpha p on all bonds; a broken bond "
+      "carries the crack pressure), needed wherever cracks open. 'finite "
+      "element': Q p, the transpose of the fluid's coupling term (Eq. "
+      "3.1.2), work-conjugate with it; 'consolidation' scenes only. Near "
+      "boundaries the peridynamic force, truncated with the families, is "
+      "not the adjoint of Q: doc/verification.md shows what that costs in "
+      "Ex. 1.");
     prm.declare_entry("Residual tolerance",
                       "1e-8",
                       Double(1e-15, 1),
@@ -420,6 +439,7 @@ namespace hfpd
     critical_stretch      = prm.get_double("Critical stretch s_c");
     body_force            = prm.get("Body force");
     solver                = prm.get("Solver");
+    pore_pressure_force   = prm.get("Pore pressure force");
     residual_tolerance    = prm.get_double("Residual tolerance");
     max_newton_iterations = prm.get_integer("Maximum Newton iterations");
     max_adr_iterations    = prm.get_integer("Maximum ADR iterations");
@@ -622,18 +642,22 @@ namespace hfpd
     prm.declare_entry(
       "Exact solution",
       "none",
-      Selection("none|single crack diffusion|sneddon"),
+      Selection("none|single crack diffusion|sneddon|1d consolidation"),
       "'single crack diffusion': paper Ex. 2, P/P0 along the first initial "
       "crack against Eq. 4.3 (pressure P0 on the crack's start x = x1, "
       "diffusivity D = K_w k_f/mu_w); 'sneddon': paper Ex. 3, the half "
       "opening along the first initial crack against Eq. 4.5 at the "
       "'Check times', and the crack pressure at initiation against "
-      "Griffith's; written to verification.csv.");
+      "Griffith's; '1d consolidation': paper Ex. 1, p/P0 and u/(a P0 L) on "
+      "the central axis of a column loaded and drained on its Left side "
+      "against Eqs. 4.1-4.2 at the 'Check times' (P0 = 'Reference pressure "
+      "P0'); written to verification.csv.");
     prm.declare_entry("Check times",
                       "",
                       List(Double(0)),
-                      "'sneddon': times at which the opening is compared "
-                      "[s].");
+                      "'sneddon': times at which the opening is compared; "
+                      "'1d consolidation': times at which p and u are "
+                      "compared (0: the undrained state at 0+) [s].");
     prm.declare_entry("Reference pressure P0",
                       "9.5e6",
                       Double(1e-300),

@@ -215,6 +215,13 @@ namespace hfpd
                                       "Pressure driven/Crack pressure",
                                       "t",
                                       false);
+    if (prm.solid.pore_pressure_force == "finite element" &&
+        prm.scene.kind != "consolidation")
+      throw InputError("entry 'Solid/Pore pressure force' = finite element is "
+                       "available in 'consolidation' scenes only (scene kind '" +
+                       prm.scene.kind +
+                       "'): a Q1 pressure cannot push crack faces apart; use "
+                       "'peridynamic'.");
     if (prm.scene.kind == "pressure driven" && initial_cracks.empty())
       throw InputError("Scene/Kind = pressure driven: the crack pressure acts "
                        "on an initial crack, but 'Cracks/Initial cracks' is "

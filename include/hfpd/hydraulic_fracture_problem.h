@@ -10,6 +10,7 @@
 #include <deal.II/distributed/tria.h>
 #include <deal.II/lac/trilinos_vector.h>
 
+#include <hfpd/coupled/monolithic_consolidation.h>
 #include <hfpd/coupling/damage_permeability_coupling.h>
 #include <hfpd/flow/darcy_flow.h>
 #include <hfpd/output/csv_file.h>
@@ -18,6 +19,7 @@
 #include <hfpd/peridynamics/quasi_static_solver.h>
 #include <hfpd/point_evaluator.h>
 #include <hfpd/scene.h>
+#include <hfpd/verification/one_dimensional_consolidation.h>
 #include <hfpd/verification/sneddon_opening.h>
 
 #include <memory>
@@ -54,6 +56,11 @@ namespace hfpd
     run_flow_only();
     void
     run_pressure_driven();
+    void
+    run_consolidation();
+    /// Component @p d of the displacement as a ghosted Q1 field.
+    TrilinosWrappers::MPI::Vector
+    displacement_component(const unsigned int d) const;
     /// The time step from @p time: 'Time step', or 'Refined time step'
     /// after 'Refine after'; shortened to land on the next stop.
     double
@@ -99,7 +106,11 @@ namespace hfpd
     DamagePermeabilityCoupling<dim>           coupling;
     std::unique_ptr<PeridynamicSolid<dim>>    solid;
     std::unique_ptr<QuasiStaticSolver<dim>>   quasi_static;
+    std::unique_ptr<MonolithicConsolidation<dim>> consolidation;
     std::unique_ptr<SneddonOpening<dim>>      sneddon;
+    std::unique_ptr<OneDimensionalConsolidation<dim>> column;
+    std::unique_ptr<PointEvaluator<dim>> column_pressure_points,
+      column_displacement_points;
     TrilinosWrappers::MPI::Vector             node_damage; // ghosted
     bool                                      properties_changed = true;
 

@@ -132,6 +132,7 @@ namespace hfpd
     double       critical_stretch; // 0: from Gc
     std::string  body_force;
     std::string  solver;
+    std::string  pore_pressure_force;
     double       residual_tolerance;
     unsigned int max_newton_iterations;
     unsigned int max_adr_iterations;

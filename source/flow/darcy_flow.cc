@@ -280,7 +280,7 @@ namespace hfpd
         if (!direct)
           {
             direct = std::make_unique<TrilinosWrappers::SolverDirect>(
-              control,
+              direct_control,
               TrilinosWrappers::SolverDirect::AdditionalData(false,
                                                              "Amesos_Klu"));
             const auto scope = section(timer, "flow: preconditioner set-up");
@@ -356,11 +356,11 @@ namespace hfpd
   }
 
   template <int dim>
-  typename DarcyFlow<dim>::StepReport
-  DarcyFlow<dim>::advance(const double                           time,
-                          const double                           dt,
-                          const DamagePermeabilityCoupling<dim> &coupling,
-                          const bool properties_changed)
+  bool
+  DarcyFlow<dim>::assemble_step(const double                           time,
+                                const double                           dt,
+                                const DamagePermeabilityCoupling<dim> &coupling,
+                                const bool properties_changed)
   {
     old_solution = solution;
     make_constraints(time + dt);
@@ -395,10 +395,37 @@ namespace hfpd
         matrix_dt = dt;
       }
     system_rhs /= matrix_scale;
-    StepReport report;
+    return with_matrix;
+  }
+
+  template <int dim>
+  typename DarcyFlow<dim>::StepReport
+  DarcyFlow<dim>::complete_step(
+    const TrilinosWrappers::MPI::Vector   &p,
+    const double                           time,
+    const double                           dt,
+    const DamagePermeabilityCoupling<dim> &coupling,
+    const TrilinosWrappers::MPI::Vector   *skeleton_change)
+  {
+    if (&p != &solution)
+      solution = p;
+    const auto scope = section(timer, "flow: checks and balance");
+    check_finite(time + dt);
+    return balance(time, dt, coupling, skeleton_change);
+  }
+
+  template <int dim>
+  typename DarcyFlow<dim>::StepReport
+  DarcyFlow<dim>::advance(const double                           time,
+                          const double                           dt,
+                          const DamagePermeabilityCoupling<dim> &coupling,
+                          const bool properties_changed)
+  {
+    assemble_step(time, dt, coupling, properties_changed);
+    unsigned int iterations = 0;
     try
       {
-        report.linear_iterations = solve();
+        iterations = solve();
       }
     catch (const SolverControl::NoConvergence &e)
       {
@@ -412,11 +439,9 @@ namespace hfpd
                    "try 'Type = direct'";
         throw NumericalError(message.str());
       }
-    const auto scope = section(timer, "flow: checks and balance");
-    check_finite(time + dt);
-    const unsigned int iterations = report.linear_iterations;
-    report                        = balance(time, dt, coupling);
-    report.linear_iterations      = iterations;
+    StepReport report =
+      complete_step(solution, time, dt, coupling, nullptr);
+    report.linear_iterations = iterations;
     return report;
   }
 
@@ -427,9 +452,11 @@ namespace hfpd
   // free rows' sum is what the linear solver left over (the balance error).
   template <int dim>
   typename DarcyFlow<dim>::StepReport
-  DarcyFlow<dim>::balance(const double                           time,
-                          const double                           dt,
-                          const DamagePermeabilityCoupling<dim> &coupling) const
+  DarcyFlow<dim>::balance(
+    const double                           time,
+    const double                           dt,
+    const DamagePermeabilityCoupling<dim> &coupling,
+    const TrilinosWrappers::MPI::Vector   *skeleton_change) const
   {
     const double                         theta = prm.time.theta;
     const double                         mu_w  = prm.material.fluid_viscosity;
@@ -495,7 +522,20 @@ namespace hfpd
               free_residual -= share;
           }
       }
+    // The skeleton's share, Q^T (u^{n+1} - u^n), per owned row.
+    double skeleton = 0;
+    if (skeleton_change)
+      for (const auto i : owned)
+        {
+          const double c = (*skeleton_change)[i];
+          skeleton += c;
+          if (constraints.is_constrained(i))
+            constrained_residual += c;
+          else
+            free_residual += c;
+        }
     StepReport report;
+    report.skeleton_change  = Utilities::MPI::sum(skeleton, comm);
     report.stored_change    = Utilities::MPI::sum(stored, comm);
     report.injected         = Utilities::MPI::sum(injected, comm);
     report.boundary_inflow  = Utilities::MPI::sum(constrained_residual, comm);

@@ -35,6 +35,37 @@ namespace hfpd
           }
   }
 
+  template <int dim>
+  void
+  q1_coupling_element_matrix(
+    const typename DoFHandler<dim>::active_cell_iterator &cell,
+    FullMatrix<double>                                   &coupling)
+  {
+    const auto        &fe = cell->get_fe();
+    const unsigned int n  = fe.n_dofs_per_cell();
+    MappingQ<dim>      mapping(1);
+    FEValues<dim>      fe_values(mapping,
+                            fe,
+                            QGauss<dim>(2),
+                            update_values | update_gradients |
+                              update_JxW_values);
+    fe_values.reinit(cell);
+    coupling.reinit(n, dim * n);
+    for (const unsigned int q : fe_values.quadrature_point_indices())
+      for (unsigned int i = 0; i < n; ++i)
+        for (unsigned int j = 0; j < n; ++j)
+          for (unsigned int d = 0; d < dim; ++d)
+            coupling(i, dim * j + d) += fe_values.shape_value(i, q) *
+                                        fe_values.shape_grad(j, q)[d] *
+                                        fe_values.JxW(q);
+  }
+
+  template void
+  q1_coupling_element_matrix<2>(const DoFHandler<2>::active_cell_iterator &,
+                                FullMatrix<double> &);
+  template void
+  q1_coupling_element_matrix<3>(const DoFHandler<3>::active_cell_iterator &,
+                                FullMatrix<double> &);
   template void
   q1_element_matrices<2>(const DoFHandler<2>::active_cell_iterator &,
                          FullMatrix<double> &,

@@ -179,6 +179,45 @@ namespace hfpd
       2000);
   }
 
+  // The same sum as add_pore_pressure_force(), differentiated: bond k of i
+  // adds -d V_i w V_k xi/m_i to column i and -d V_i w V_k xi/m_j to
+  // column j (both to the larger end when the bond is broken).
+  template <int dim>
+  void
+  OsbForceState<dim>::pore_pressure_row(const std::size_t          i,
+                                        const std::vector<double> &alpha_p,
+                                        std::vector<std::int32_t> &columns,
+                                        std::vector<double>       &values) const
+  {
+    const auto &bonds = solid.families();
+    const auto &x     = solid.position;
+    const auto  n     = bonds.offsets[i + 1] - bonds.offsets[i];
+    columns.assign(1 + n, static_cast<std::int32_t>(i));
+    values.assign(dim * (1 + n), 0.);
+    const double scale = -d * solid.volume[i];
+    for (auto k = bonds.offsets[i]; k < bonds.offsets[i + 1]; ++k)
+      {
+        const std::size_t j   = bonds.neighbour[k];
+        const auto        col = 1 + (k - bonds.offsets[i]);
+        columns[col]          = static_cast<std::int32_t>(j);
+        const double w_V      = bonds.weighted_volume[k];
+        // Coefficients of alpha p_i and alpha p_j in this bond's term.
+        double on_i = w_V / m[i], on_j = w_V / m[j];
+        if (bonds.broken[k])
+          {
+            const double both = on_i + on_j;
+            on_i              = alpha_p[i] >= alpha_p[j] ? both : 0.;
+            on_j              = alpha_p[i] >= alpha_p[j] ? 0. : both;
+          }
+        for (unsigned int e = 0; e < dim; ++e)
+          {
+            const double xi = x[j][e] - x[i][e];
+            values[e] += scale * on_i * xi;
+            values[dim * col + e] += scale * on_j * xi;
+          }
+      }
+  }
+
   template <int dim>
   void
   OsbForceState<dim>::tangent_pattern(const std::size_t          i,

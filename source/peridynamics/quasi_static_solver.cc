@@ -177,15 +177,14 @@ namespace hfpd
   }
 
   template <int dim>
-  typename QuasiStaticSolver<dim>::Report
-  QuasiStaticSolver<dim>::solve_once(const unsigned int step, const double t)
+  double
+  QuasiStaticSolver<dim>::update_loads(const double t)
   {
     bcs.update(t);
     for (std::size_t k = 0; k < u.size(); ++k)
       if (bcs.constrained[k])
         u[k] = bcs.value[k];
 
-    // The loads that do not depend on u.
     const std::size_t n_owned = solid.n_owned_nodes();
     external.assign(dim * n_owned, 0.);
     forces.add_pore_pressure_force(alpha_p, external);
@@ -195,12 +194,18 @@ namespace hfpd
         external[dim * i + d] +=
           solid.volume[i] * body[d] + bcs.traction_force[dim * i + d];
 
-    // The load to carry: the residual of the prescribed values alone.
     std::vector<double> r, u_prescribed(u.size(), 0.);
     for (std::size_t k = 0; k < u.size(); ++k)
       if (bcs.constrained[k])
         u_prescribed[k] = u[k];
-    const double scale = residual(u_prescribed, r);
+    return residual(u_prescribed, r);
+  }
+
+  template <int dim>
+  typename QuasiStaticSolver<dim>::Report
+  QuasiStaticSolver<dim>::solve_once(const unsigned int step, const double t)
+  {
+    const double scale = update_loads(t);
     Report       report;
     report.solves = 1;
     if (!(scale > 0))
@@ -210,7 +215,9 @@ namespace hfpd
                                ", t = " + std::to_string(t) +
                                ": the load is not finite (pore pressure, "
                                "body force or prescribed values).");
-        u = u_prescribed; // nothing loads the solid
+        for (std::size_t k = 0; k < u.size(); ++k)
+          if (!bcs.constrained[k])
+            u[k] = 0; // nothing loads the solid
         return report;
       }
     if (newton)

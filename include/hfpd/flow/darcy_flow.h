@@ -19,6 +19,7 @@
 #include <deal.II/lac/affine_constraints.h>
 #include <deal.II/lac/full_matrix.h>
 #include <deal.II/lac/trilinos_precondition.h>
+#include <deal.II/lac/solver_control.h>
 #include <deal.II/lac/trilinos_solver.h>
 #include <deal.II/lac/trilinos_sparse_matrix.h>
 #include <deal.II/lac/trilinos_vector.h>
@@ -55,6 +56,7 @@ namespace hfpd
       double       boundary_inflow   = 0; // through pressure sides
       double       stored_change     = 0; // int s (p^{n+1} - p^n)
       double       balance_residual  = 0; // sum of free-row residuals
+      double       skeleton_change   = 0; // int alpha div(u^{n+1} - u^n)
     };
 
     /// Advance the pressure from @p time to @p time + @p dt with the element
@@ -66,6 +68,57 @@ namespace hfpd
             const double                           dt,
             const DamagePermeabilityCoupling<dim> &coupling,
             const bool                             properties_changed);
+
+    /// The coupled schemes' access to a step, in three parts: assemble the
+    /// step from @p time to @p time + @p dt, (S + theta dt H) p^{n+1} = rhs,
+    /// with the constraints of time + dt, both sides divided by
+    /// step_scale(); then the caller solves (with its own coupling terms);
+    /// then complete_step(). Returns whether the matrix was rebuilt.
+    bool
+    assemble_step(const double                           time,
+                  const double                           dt,
+                  const DamagePermeabilityCoupling<dim> &coupling,
+                  const bool                             properties_changed);
+
+    /// Take @p p (owned entries, satisfying the constraints) as p^{n+1}:
+    /// check it and compute the balance. @p skeleton_change (owned, or
+    /// null): Q^T (u^{n+1} - u^n), the volume the skeleton's deformation
+    /// took up at each DoF, which enters the balance.
+    StepReport
+    complete_step(const TrilinosWrappers::MPI::Vector   &p,
+                  const double                           time,
+                  const double                           dt,
+                  const DamagePermeabilityCoupling<dim> &coupling,
+                  const TrilinosWrappers::MPI::Vector   *skeleton_change);
+
+    const TrilinosWrappers::SparseMatrix &
+    step_matrix() const
+    {
+      return system_matrix;
+    }
+    const TrilinosWrappers::MPI::Vector &
+    step_rhs() const
+    {
+      return system_rhs;
+    }
+    /// The factor both sides of the assembled step were divided by.
+    double
+    step_scale() const
+    {
+      return matrix_scale;
+    }
+    /// Constraints (prescribed pressures) of the assembled step.
+    const AffineConstraints<double> &
+    pressure_constraints() const
+    {
+      return constraints;
+    }
+    /// The pressure at the start of the assembled step (ghosted).
+    const TrilinosWrappers::MPI::Vector &
+    old_pressure() const
+    {
+      return old_solution;
+    }
 
     /// 'pressure driven' scenes: from the next step on, the pressure at
     /// these (locally relevant) DoFs is the scene's crack pressure at the
@@ -117,7 +170,8 @@ namespace hfpd
     StepReport
     balance(const double                           time,
             const double                           dt,
-            const DamagePermeabilityCoupling<dim> &coupling) const;
+            const DamagePermeabilityCoupling<dim> &coupling,
+            const TrilinosWrappers::MPI::Vector   *skeleton_change) const;
     void
     check_finite(const double time) const;
     /// dt-weighted inflow through the flux sides of @p cell, added to @p local.
@@ -148,6 +202,9 @@ namespace hfpd
     TrilinosWrappers::MPI::Vector                      old_solution; // ghosted
     std::unique_ptr<TrilinosWrappers::PreconditionAMG> amg;
     std::unique_ptr<TrilinosWrappers::SolverDirect>    direct;
+    /// The direct solver keeps a reference to its control for every later
+    /// solve, so the control lives as long as the solver.
+    SolverControl direct_control;
     std::vector<types::global_dof_index>               crack_nodes;
     bool                                               crack_nodes_changed = false;
     double                                             matrix_dt    = -1;

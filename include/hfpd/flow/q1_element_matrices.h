@@ -21,6 +21,18 @@ namespace hfpd
     const typename DoFHandler<dim>::active_cell_iterator &cell,
     FullMatrix<double>                                   &mass,
     FullMatrix<double>                                   &stiffness);
+
+  /// The unit-coefficient Q1 coupling matrix of @p cell (the transpose of
+  /// the paper's Q of Eq. 3.1.2 with alpha = 1, m the identity in Voigt
+  /// form, N_u = N_p): C(i, dim j + d) = int N_i dN_j/dx_d, so that
+  /// sum_j C(i, dim j + d) u_{j,d} = int N_i div u. Rows are pressure DoFs,
+  /// columns the displacement DoFs of the cell's vertices, components
+  /// interleaved. Same quadrature as q1_element_matrices().
+  template <int dim>
+  void
+  q1_coupling_element_matrix(
+    const typename DoFHandler<dim>::active_cell_iterator &cell,
+    FullMatrix<double>                                   &coupling);
 } // namespace hfpd
 
 #endif

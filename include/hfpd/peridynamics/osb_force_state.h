@@ -59,6 +59,18 @@ namespace hfpd
     add_pore_pressure_force(const std::vector<double> &alpha_p,
                             std::vector<double>       &force) const;
 
+    /// Derivative of the pore-pressure force of owned node i with respect
+    /// to alpha p at the nodes it couples to (i itself, then its
+    /// neighbours): @p columns gets the local nodes, @p values dim entries
+    /// per column, dF^p_i/d(alpha p_k). On a broken bond the derivative goes
+    /// to the end with the larger alpha p in @p alpha_p (the force is
+    /// piecewise linear there).
+    void
+    pore_pressure_row(const std::size_t          i,
+                      const std::vector<double> &alpha_p,
+                      std::vector<std::int32_t> &columns,
+                      std::vector<double>       &values) const;
+
     /// Row i of the tangent K = -dF/du (owned i): the local column nodes
     /// and their dim x dim blocks (row-major), both resized by the call.
     /// Thread-safe with one @p slot vector (n_local_nodes entries of -1)

@@ -81,6 +81,13 @@ namespace hfpd
     set_pore_pressure(const TrilinosWrappers::MPI::Vector &pressure,
                       const double                         alpha);
 
+    /// alpha p at the local nodes (halo filled), as last set.
+    const std::vector<double> &
+    alpha_p_field() const
+    {
+      return alpha_p;
+    }
+
     /// Set alpha p directly (one value per owned node).
     void
     set_alpha_p(const std::vector<double> &alpha_p_owned);
@@ -105,6 +112,13 @@ namespace hfpd
     {
       return u;
     }
+
+    /// Set the prescribed displacements of time @p t in displacement() and
+    /// the loads that do not depend on u (pore pressure of the last
+    /// set_pore_pressure(), body force, tractions). Returns the load to
+    /// carry, |r| of the prescribed values alone (the solvers' scale).
+    double
+    update_loads(const double t);
 
     /// Residual at @p u_trial into @p r (dim per owned node, 0 at frozen
     /// components); returns |r| over all ranks.

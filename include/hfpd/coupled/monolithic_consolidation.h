@@ -1,0 +1,116 @@
+// hfpd: one step of the monolithic u-p scheme for consolidation (paper
+// Sect. 3.4.1, Eq. 3.2.2), no inertia:
+//   K u^{n+1} - Q_PD p^{n+1} = f^{n+1}                       (solid)
+//   Q^T (u^{n+1} - u^n) + (S + theta dt H) p^{n+1}
+//     = (S - (1 - theta) dt H) p^n + dt f_w^{n+theta}         (fluid)
+// K is the linearised OSB tangent, Q_PD p the PD pore-pressure force
+// (Eq. 3.1.12 with erratum E3), Q the FE coupling matrix of Eq. 3.1.2. The
+// paper's first row, theta (K u - Q_PD p)^{n+1} + (1 - theta)(K u -
+// Q_PD p)^n = f^{n+theta}, is the same equation once the state at t_n is
+// in equilibrium and f is linear over the step; the scheme starts from the
+// undrained equilibrium (a step with dt = 0), so it always is.
+//
+// With 'Solid/Pore pressure force' = finite element, Q p replaces Q_PD p:
+// the coupling is then work-conjugate (Q in both rows), the undrained
+// system [K, -Q; Q^T, S] is well posed, and no boundary effect of the
+// truncated PD families enters the pore force (doc/verification.md, Ex. 1).
+//
+// The step is solved for the increments from a trial state (u^n with the
+// new prescribed values, p^n with the new prescribed pressures):
+//   [ K    -G ] [du]   [ r_u ]        G = dF_p/dp (= Q_PD),
+//   [ Q^T   A ] [dp] = [ r_p ],       A = S + theta dt H,
+// with r_u the solid residual (QuasiStaticSolver::residual) and r_p that of
+// the fluid row. Without broken bonds the system is linear and one solve
+// reaches round-off; on a broken bond the pore-pressure force takes the
+// larger end's pressure, and the iteration continues until both residuals
+// are below 'Solid/Residual tolerance' relative to their loads.
+//
+// The unknowns are interleaved per node, (dim + 1) g + c (c < dim the
+// displacement components, c = dim the pressure), so each rank owns one
+// contiguous range. The system is not symmetric (Q_PD is not Q); it is
+// solved by a direct solver (Amesos KLU), factorised once while dt and the
+// bonds stay the same. Bonds do not break in consolidation scenes.
+#ifndef hfpd_monolithic_consolidation_h
+#define hfpd_monolithic_consolidation_h
+
+#include <deal.II/base/index_set.h>
+#include <deal.II/lac/solver_control.h>
+#include <deal.II/lac/trilinos_solver.h>
+#include <deal.II/lac/trilinos_sparse_matrix.h>
+#include <deal.II/lac/trilinos_vector.h>
+
+#include <hfpd/flow/biot_coupling_matrix.h>
+#include <hfpd/flow/darcy_flow.h>
+#include <hfpd/peridynamics/quasi_static_solver.h>
+
+#include <memory>
+
+namespace hfpd
+{
+  using namespace dealii;
+
+  template <int dim>
+  class MonolithicConsolidation
+  {
+  public:
+    MonolithicConsolidation(DarcyFlow<dim>         &flow,
+                            QuasiStaticSolver<dim> &solid,
+                            const Parameters       &prm);
+
+    struct Report
+    {
+      unsigned int iterations = 0; // solves of the block system
+      double       residual_u = 0; // |r_u|/|load| at the end
+      double       residual_p = 0; // |r_p|/|rhs| at the end
+      typename DarcyFlow<dim>::StepReport flow;
+    };
+
+    /// Advance from @p time to @p time + @p dt (dt = 0: the undrained
+    /// response to the loads of @p time). Throws NumericalError naming
+    /// @p step when the iteration does not converge or the state is not
+    /// finite.
+    Report
+    advance(const double                           time,
+            const double                           dt,
+            const DamagePermeabilityCoupling<dim> &coupling,
+            const bool                             properties_changed,
+            const unsigned int                     step);
+
+  private:
+    void
+    make_pattern();
+    void
+    assemble_jacobian();
+    /// The displacement increment u - u_old as a vector on the DoFs
+    /// dim g + d of the owned nodes.
+    void
+    displacement_change(const std::vector<double>     &u_old,
+                        TrilinosWrappers::MPI::Vector &du) const;
+    types::global_dof_index
+    block_index(const types::global_dof_index node, const unsigned int c) const
+    {
+      return (dim + 1) * node + c;
+    }
+
+    DarcyFlow<dim>                                 &flow;
+    QuasiStaticSolver<dim>                         &solid;
+    const Parameters                               &prm;
+    BiotCouplingMatrix<dim>                         biot;
+    /// 'Solid/Pore pressure force' = finite element: Q p instead of the
+    /// PD pore-pressure state.
+    const bool fe_pore_force;
+    IndexSet                                        owned;
+    TrilinosWrappers::SparseMatrix                  jacobian;
+    /// SolverDirect keeps a reference to its control for every solve.
+    SolverControl                                   direct_control;
+    std::unique_ptr<TrilinosWrappers::SolverDirect> direct;
+    /// The solid rows are divided by this typical tangent diagonal, so that
+    /// both halves of the system have entries of order one.
+    double solid_row_scale  = 1;
+    bool   has_pattern      = false;
+    bool   biot_assembled   = false;
+    bool   jacobian_current = false;
+  };
+} // namespace hfpd
+
+#endif

@@ -1,0 +1,83 @@
+// hfpd: the FE coupling matrix Q of Eq. 3.1.2, as its transpose Q^T (rows
+// the pressure DoFs g, columns the displacement DoFs dim g + d of the Q1
+// vector field with interleaved components; PD node = Q1 vertex).
+//
+// Sign convention (erratum E10): the fluid balance reads
+//   S dp/dt + Q^T du/dt + H p = f,   (Q^T u)_i = int alpha N_i div u,
+// so an expanding skeleton (div du > 0) lowers the pressure and injection
+// (f > 0) raises it. As the paper says after Eq. 3.1.9, the volumetric term
+// is dropped in the fracture zone (the fluid there is taken as
+// incompressible and the cubic law carries it); in the transition zone it
+// has the interpolated Biot coefficient alpha_T.
+#ifndef hfpd_biot_coupling_matrix_h
+#define hfpd_biot_coupling_matrix_h
+
+#include <deal.II/base/index_set.h>
+#include <deal.II/dofs/dof_handler.h>
+#include <deal.II/lac/trilinos_sparse_matrix.h>
+#include <deal.II/lac/trilinos_vector.h>
+
+#include <hfpd/coupling/damage_permeability_coupling.h>
+
+namespace hfpd
+{
+  using namespace dealii;
+
+  template <int dim>
+  class BiotCouplingMatrix
+  {
+  public:
+    /// @p pressure_dofs: the scalar Q1 DoFHandler of the flow (and of the
+    /// PD nodes).
+    explicit BiotCouplingMatrix(const DoFHandler<dim> &pressure_dofs);
+
+    /// The Biot coefficient of the volumetric term of an element: alpha_T,
+    /// zero in the fracture zone.
+    static double
+    biot_coefficient(const ElementProperties &element);
+
+    /// (Re)compute Q^T from the element properties of @p coupling (owned
+    /// and ghost cells must be up to date). Each rank assembles its owned
+    /// rows from all cells around them, so no entries travel.
+    void
+    assemble(const DamagePermeabilityCoupling<dim> &coupling);
+
+    /// Q^T: owned pressure rows, displacement columns.
+    const TrilinosWrappers::SparseMatrix &
+    transpose() const
+    {
+      return matrix_qt;
+    }
+
+    /// Q itself: owned displacement rows, pressure columns. Q p is the
+    /// pore-pressure force of the 'finite element' kind: (Q p)_{g,d} =
+    /// int alpha p dN_g/dx_d, that is -int alpha N_g dp/dx_d inside the
+    /// domain.
+    const TrilinosWrappers::SparseMatrix &
+    matrix() const
+    {
+      return matrix_q;
+    }
+
+    /// The displacement DoFs dim g + d of the owned nodes g.
+    const IndexSet &
+    displacement_dofs() const
+    {
+      return owned_displacement;
+    }
+
+    /// @p volume_change = Q^T @p du: per pressure DoF, the fluid volume the
+    /// skeleton's deformation @p du takes up, int alpha N_i div du.
+    void
+    volume_change(const TrilinosWrappers::MPI::Vector &du,
+                  TrilinosWrappers::MPI::Vector       &volume_change) const;
+
+  private:
+    const DoFHandler<dim>         &dofs;
+    IndexSet                       owned_displacement;
+    TrilinosWrappers::SparseMatrix matrix_qt, matrix_q;
+    bool                           has_pattern = false;
+  };
+} // namespace hfpd
+
+#endif

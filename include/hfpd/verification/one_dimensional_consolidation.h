@@ -1,0 +1,92 @@
+// hfpd: paper Ex. 1 (Sect. 4.1), one-dimensional consolidation of a column
+// under a sudden load P0 on its drained face, against Eqs. 4.1-4.2 (with
+// errata E6, a in Pa^-1, and E7, sums over m = 0 .. N):
+//   p(x,t)/P0     = (4 v/pi) sum_m sin(M x/L)/(2m+1) exp(-M^2 c t/L^2),
+//   u(x,t)/(aP0L) = (c_m v/a) [1 - x/L - (8/pi^2) sum_m cos(M x/L)/(2m+1)^2
+//                   exp(-M^2 c t/L^2)] + (b/a)(1 - x/L),
+// M = (2m+1) pi/2, x from the loaded face, a = 1/(lambda + 2 mu) the
+// constrained compressibility, b = a/(1 + a alpha^2/S), v = (a-b)/(a alpha),
+// c = k/((a alpha^2 + S) mu_w), c_m = (a - b)/v. At t = 0+ the undrained
+// state: p = v P0 inside, u = b P0 (L - x).
+#ifndef hfpd_one_dimensional_consolidation_h
+#define hfpd_one_dimensional_consolidation_h
+
+#include <deal.II/base/conditional_ostream.h>
+#include <deal.II/base/point.h>
+
+#include <hfpd/output/csv_file.h>
+#include <hfpd/parameters.h>
+#include <hfpd/scene.h>
+
+#include <vector>
+
+namespace hfpd
+{
+  using namespace dealii;
+
+  /// The column is the box along x: the load and the drained face on the
+  /// Left side (x = x_min), L = x_max - x_min; values are compared on the
+  /// box's central axis.
+  template <int dim>
+  class OneDimensionalConsolidation
+  {
+  public:
+    OneDimensionalConsolidation(const Scene<dim> &scene, const Parameters &prm);
+
+    /// Exact p/P0 at distance @p x from the loaded face, time @p t.
+    double
+    pressure_ratio(const double x, const double t) const;
+
+    /// Exact u/(a P0 L) (displacement towards the fixed end).
+    double
+    settlement_ratio(const double x, const double t) const;
+
+    /// Where p and u are compared: x/L = 0.1, 0.25, 0.5, 0.75, 1 for p,
+    /// 0, 0.25, 0.5, 0.75 for u, on the central axis.
+    const std::vector<Point<dim>> &
+    pressure_points() const
+    {
+      return p_points;
+    }
+    const std::vector<Point<dim>> &
+    displacement_points() const
+    {
+      return u_points;
+    }
+
+    /// Compare the computed p and u_x at the points above at @p time; rows
+    /// 'p/P0' and 'u/(aP0L)' into @p csv.
+    void
+    record(const double               time,
+           const std::vector<double> &p,
+           const std::vector<double> &u_x,
+           CsvFile                   &csv);
+
+    void
+    print_summary(ConditionalOStream &out) const;
+
+    /// The constants of the exact solution.
+    double a, b, v, c, L;
+
+  private:
+    /// One verification.csv row at point @p x.
+    std::vector<double>
+    row(const Point<dim> &x,
+        const double      time,
+        const double      computed,
+        const double      reference) const;
+
+    const Parameters       &prm;
+    double                  x0, P0;
+    std::vector<Point<dim>> p_points, u_points;
+    struct Check
+    {
+      double time;
+      double max_pressure_error;  // max |p/P0 - exact| at the p points
+      double settlement, settlement_reference;
+    };
+    std::vector<Check> checks;
+  };
+} // namespace hfpd
+
+#endif

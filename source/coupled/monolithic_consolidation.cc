@@ -1,0 +1,347 @@
+#include <deal.II/lac/solver_control.h>
+#include <deal.II/lac/trilinos_sparsity_pattern.h>
+
+#include <hfpd/coupled/monolithic_consolidation.h>
+#include <hfpd/errors.h>
+#include <hfpd/timer_section.h>
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace hfpd
+{
+  template <int dim>
+  MonolithicConsolidation<dim>::MonolithicConsolidation(
+    DarcyFlow<dim>         &flow,
+    QuasiStaticSolver<dim> &solid,
+    const Parameters       &prm)
+    : flow(flow)
+    , solid(solid)
+    , prm(prm)
+    , biot(flow.dof_handler())
+    , fe_pore_force(prm.solid.pore_pressure_force == "finite element")
+  {
+    const auto &nodes = flow.dof_handler().locally_owned_dofs();
+    const auto  first = nodes.n_elements() ? nodes.nth_index_in_set(0) : 0;
+    owned             = IndexSet((dim + 1) * nodes.size());
+    owned.add_range((dim + 1) * first, (dim + 1) * (first + nodes.n_elements()));
+    // A typical diagonal entry of the tangent, as in NewtonAmgSolver.
+    const double dx = solid.peridynamic_solid().scene_of().dx;
+    solid_row_scale = solid.force_state().b * std::pow(dx, dim) / (dx * dx);
+  }
+
+  // Rows of node g: its dim solid rows couple to every unknown of the nodes
+  // within 2 delta (the tangent; the pore-pressure force reaches delta), its
+  // pressure row to the unknowns of the nodes that share a cell with it.
+  template <int dim>
+  void
+  MonolithicConsolidation<dim>::make_pattern()
+  {
+    const auto &pd     = solid.peridynamic_solid();
+    const auto &forces = solid.force_state();
+    const auto &A      = flow.step_matrix();
+    const auto &Qt     = biot.transpose();
+    TrilinosWrappers::SparsityPattern    pattern(owned, pd.communicator());
+    std::vector<std::int32_t>            columns, slot(pd.n_local_nodes(), -1);
+    std::vector<types::global_dof_index> row;
+    for (std::size_t i = 0; i < pd.n_owned_nodes(); ++i)
+      {
+        const auto g = pd.global_index[i];
+        forces.tangent_pattern(i, columns, slot);
+        row.clear();
+        for (const auto k : columns)
+          for (unsigned int c = 0; c <= dim; ++c)
+            row.push_back(block_index(pd.global_index[k], c));
+        std::sort(row.begin(), row.end());
+        for (unsigned int r = 0; r < dim; ++r)
+          pattern.add_entries(block_index(g, r), row.begin(), row.end(), true);
+
+        row.assign(1, block_index(g, dim));
+        for (auto entry = A.begin(g); entry != A.end(g); ++entry)
+          row.push_back(block_index(entry->column(), dim));
+        for (auto entry = Qt.begin(g); entry != Qt.end(g); ++entry)
+          row.push_back(
+            block_index(entry->column() / dim, entry->column() % dim));
+        std::sort(row.begin(), row.end());
+        row.erase(std::unique(row.begin(), row.end()), row.end());
+        pattern.add_entries(block_index(g, dim), row.begin(), row.end(), true);
+      }
+    pattern.compress();
+    jacobian.reinit(pattern);
+    has_pattern = true;
+  }
+
+  template <int dim>
+  void
+  MonolithicConsolidation<dim>::assemble_jacobian()
+  {
+    const auto  &pd          = solid.peridynamic_solid();
+    const auto  &forces      = solid.force_state();
+    const auto  &frozen      = solid.frozen();
+    const auto  &A           = flow.step_matrix();
+    const auto  &Qt          = biot.transpose();
+    const auto  &Q           = biot.matrix();
+    const auto  &constraints = flow.pressure_constraints();
+    const double alpha       = prm.material.biot_coefficient;
+    jacobian                 = 0;
+    std::vector<std::int32_t> columns, slot(pd.n_local_nodes(), -1);
+    std::vector<double>       blocks, pore;
+    std::vector<types::global_dof_index> cols;
+    std::vector<double>                  values;
+    const auto add_row = [&](const types::global_dof_index row) {
+      jacobian.add(row, cols, values, false);
+      cols.clear();
+      values.clear();
+    };
+    for (std::size_t i = 0; i < pd.n_owned_nodes(); ++i)
+      {
+        const auto g = pd.global_index[i];
+        forces.tangent_row(i, columns, blocks, slot);
+        std::vector<std::int32_t> pore_columns;
+        if (!fe_pore_force)
+          forces.pore_pressure_row(i,
+                                   solid.alpha_p_field(),
+                                   pore_columns,
+                                   pore);
+        for (unsigned int r = 0; r < dim; ++r)
+          {
+            if (frozen[dim * i + r])
+              {
+                cols.push_back(block_index(g, r));
+                values.push_back(1.);
+                add_row(block_index(g, r));
+                continue;
+              }
+            // K = -dF/du, and -G = -dF/dp = -alpha dF/d(alpha p).
+            for (std::size_t c = 0; c < columns.size(); ++c)
+              for (unsigned int e = 0; e < dim; ++e)
+                {
+                  cols.push_back(block_index(pd.global_index[columns[c]], e));
+                  values.push_back(blocks[dim * dim * c + r * dim + e] /
+                                   solid_row_scale);
+                }
+            for (std::size_t c = 0; c < pore_columns.size(); ++c)
+              {
+                cols.push_back(
+                  block_index(pd.global_index[pore_columns[c]], dim));
+                values.push_back(-alpha * pore[dim * c + r] / solid_row_scale);
+              }
+            if (fe_pore_force)
+              for (auto entry = Q.begin(dim * g + r); entry != Q.end(dim * g + r);
+                   ++entry)
+                {
+                  cols.push_back(block_index(entry->column(), dim));
+                  values.push_back(-entry->value() / solid_row_scale);
+                }
+            add_row(block_index(g, r));
+          }
+        // The fluid row as DarcyFlow assembled it (a prescribed pressure's
+        // row is its diagonal alone), plus Q^T on the free rows; the
+        // coupling term is divided by the same factor as the fluid row.
+        for (auto entry = A.begin(g); entry != A.end(g); ++entry)
+          {
+            cols.push_back(block_index(entry->column(), dim));
+            values.push_back(entry->value());
+          }
+        if (!constraints.is_constrained(g))
+          for (auto entry = Qt.begin(g); entry != Qt.end(g); ++entry)
+            {
+              cols.push_back(
+                block_index(entry->column() / dim, entry->column() % dim));
+              values.push_back(entry->value() / flow.step_scale());
+            }
+        add_row(block_index(g, dim));
+      }
+    jacobian.compress(VectorOperation::add);
+  }
+
+  template <int dim>
+  void
+  MonolithicConsolidation<dim>::displacement_change(
+    const std::vector<double>     &u_old,
+    TrilinosWrappers::MPI::Vector &du) const
+  {
+    const auto &pd = solid.peridynamic_solid();
+    const auto &u  = solid.displacement();
+    for (std::size_t i = 0; i < pd.n_owned_nodes(); ++i)
+      for (unsigned int d = 0; d < dim; ++d)
+        du[dim * pd.global_index[i] + d] = u[dim * i + d] - u_old[dim * i + d];
+    du.compress(VectorOperation::insert);
+  }
+
+  template <int dim>
+  typename MonolithicConsolidation<dim>::Report
+  MonolithicConsolidation<dim>::advance(
+    const double                           time,
+    const double                           dt,
+    const DamagePermeabilityCoupling<dim> &coupling,
+    const bool                             properties_changed,
+    const unsigned int                     step)
+  {
+    const auto &pd    = solid.peridynamic_solid();
+    const auto  comm  = pd.communicator();
+    const auto &nodes = flow.dof_handler().locally_owned_dofs();
+    const auto  where = [&]() {
+      std::ostringstream s;
+      s << "consolidation, step " << step << ", t = " << time + dt << " s: ";
+      return s.str();
+    };
+
+    const bool rebuilt =
+      flow.assemble_step(time, dt, coupling, properties_changed);
+    if (!biot_assembled || properties_changed)
+      {
+        biot.assemble(coupling);
+        biot_assembled = true;
+      }
+    if (!has_pattern)
+      make_pattern();
+    if (rebuilt || properties_changed || solid.tangent_changed)
+      jacobian_current = false;
+
+    // The trial state: p^n with the prescribed pressures of t + dt, u^n
+    // with the prescribed displacements (set by update_loads()).
+    const auto                   &constraints = flow.pressure_constraints();
+    TrilinosWrappers::MPI::Vector p(nodes, comm);
+    p = flow.old_pressure();
+    constraints.distribute(p);
+    TrilinosWrappers::MPI::Vector p_ghosted(flow.old_pressure());
+    p_ghosted = p;
+    std::vector<double>        &u     = solid.displacement();
+    const std::vector<double>   u_old = u;
+    TrilinosWrappers::MPI::Vector du(biot.displacement_dofs(), comm),
+      volume(nodes, comm), r_p(nodes, comm), b(owned, comm), x(owned, comm),
+      pore_force(biot.displacement_dofs(), comm);
+    std::vector<double> r_u;
+    const double        alpha     = prm.material.biot_coefficient;
+    const double        tolerance = prm.solid.residual_tolerance;
+    double              reference_u = 0, reference_p = 0;
+    Report              report;
+    for (unsigned int iteration = 0;; ++iteration)
+      {
+        // The 'finite element' pore force is added here, Q p; the
+        // 'peridynamic' one is part of the solid's loads.
+        solid.set_pore_pressure(p_ghosted, fe_pore_force ? 0. : alpha);
+        const double load_u = solid.update_loads(time + dt);
+        double       norm_u = solid.residual(u, r_u);
+        if (fe_pore_force)
+          {
+            biot.matrix().vmult(pore_force, p);
+            double norm2 = 0;
+            for (std::size_t i = 0; i < pd.n_owned_nodes(); ++i)
+              for (unsigned int d = 0; d < dim; ++d)
+                {
+                  double &r = r_u[dim * i + d];
+                  if (!solid.frozen()[dim * i + d])
+                    r += pore_force[dim * pd.global_index[i] + d];
+                  norm2 += r * r;
+                }
+            norm_u = std::sqrt(Utilities::MPI::sum(norm2, comm));
+          }
+        displacement_change(u_old, du);
+        biot.volume_change(du, volume);
+        flow.step_matrix().vmult(r_p, p);
+        r_p.sadd(-1., 1., flow.step_rhs());
+        r_p.add(-1. / flow.step_scale(), volume);
+        for (const auto g : nodes)
+          if (constraints.is_constrained(g))
+            r_p[g] = 0;
+        r_p.compress(VectorOperation::insert);
+        const double norm_p = r_p.l2_norm();
+        if (!std::isfinite(norm_u) || !std::isfinite(norm_p))
+          throw NumericalError(where() +
+                               "the residual of the u-p system is not finite.");
+        if (iteration == 0)
+          {
+            // Near a steady state the step's own terms all tend to zero;
+            // the fluid volume the skeleton holds in total, Q^T u, keeps
+            // the fluid row's reference finite.
+            TrilinosWrappers::MPI::Vector held(volume);
+            displacement_change(std::vector<double>(u.size(), 0.), du);
+            biot.volume_change(du, held);
+            displacement_change(u_old, du);
+            reference_u = std::max(norm_u, load_u);
+            reference_p = std::max({norm_p,
+                                    flow.step_rhs().l2_norm(),
+                                    held.l2_norm() / flow.step_scale()});
+          }
+        report.residual_u = reference_u > 0 ? norm_u / reference_u : 0.;
+        report.residual_p = reference_p > 0 ? norm_p / reference_p : 0.;
+        if (report.residual_u <= tolerance && report.residual_p <= tolerance)
+          break;
+        if (iteration >= prm.solid.max_newton_iterations)
+          {
+            std::ostringstream s;
+            s << where() << "|r_u|/|load| = " << report.residual_u
+              << ", |r_p|/|rhs| = " << report.residual_p << " after "
+              << iteration
+              << " solves ('Solid/Maximum Newton iterations'); tolerance "
+              << tolerance << ".";
+            throw NumericalError(s.str());
+          }
+        if (!jacobian_current)
+          {
+            {
+              const auto scope =
+                section(solid.timer, "consolidation: assemble Jacobian");
+              assemble_jacobian();
+            }
+            const auto scope = section(solid.timer, "consolidation: factorise");
+            // MUMPS (multifrontal) factorises the wide PD rows about twice
+            // as fast as KLU and needs no refinement solve (measured on
+            // Ex. 1, doc/verification.md); KLU is the fallback where
+            // Trilinos was built without it.
+            for (const char *name : {"Amesos_Mumps", "Amesos_Klu"})
+              try
+                {
+                  direct = std::make_unique<TrilinosWrappers::SolverDirect>(
+                    direct_control,
+                    TrilinosWrappers::SolverDirect::AdditionalData(false,
+                                                                   name));
+                  direct->initialize(jacobian);
+                  break;
+                }
+              catch (const ExceptionBase &)
+                {
+                  direct.reset();
+                }
+            if (!direct)
+              throw NumericalError(where() + "no direct solver (Amesos MUMPS "
+                                             "or KLU) could factorise the u-p "
+                                             "system.");
+            jacobian_current = true;
+          }
+        for (std::size_t i = 0; i < pd.n_owned_nodes(); ++i)
+          {
+            const auto g = pd.global_index[i];
+            for (unsigned int d = 0; d < dim; ++d)
+              b[block_index(g, d)] = r_u[dim * i + d] / solid_row_scale;
+            b[block_index(g, dim)] = r_p[g];
+          }
+        b.compress(VectorOperation::insert);
+        {
+          const auto scope = section(solid.timer, "consolidation: solve");
+          direct->solve(x, b);
+        }
+        for (std::size_t i = 0; i < pd.n_owned_nodes(); ++i)
+          {
+            const auto g = pd.global_index[i];
+            for (unsigned int d = 0; d < dim; ++d)
+              u[dim * i + d] += x[block_index(g, d)];
+            p[g] += x[block_index(g, dim)];
+          }
+        p.compress(VectorOperation::insert);
+        solid.set_owned(u);
+        p_ghosted = p;
+        ++report.iterations;
+      }
+    solid.tangent_changed = false;
+    report.flow = flow.complete_step(p, time, dt, coupling, &volume);
+    report.flow.linear_iterations = report.iterations;
+    return report;
+  }
+
+  template class MonolithicConsolidation<2>;
+  template class MonolithicConsolidation<3>;
+} // namespace hfpd

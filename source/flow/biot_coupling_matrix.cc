@@ -1,0 +1,106 @@
+#include <deal.II/lac/trilinos_sparsity_pattern.h>
+
+#include <hfpd/flow/biot_coupling_matrix.h>
+#include <hfpd/flow/q1_element_matrices.h>
+
+namespace hfpd
+{
+  template <int dim>
+  BiotCouplingMatrix<dim>::BiotCouplingMatrix(
+    const DoFHandler<dim> &pressure_dofs)
+    : dofs(pressure_dofs)
+  {
+    const auto &owned = dofs.locally_owned_dofs();
+    const auto  first = owned.n_elements() ? owned.nth_index_in_set(0) : 0;
+    owned_displacement = IndexSet(dim * owned.size());
+    owned_displacement.add_range(dim * first,
+                                 dim * (first + owned.n_elements()));
+  }
+
+  template <int dim>
+  double
+  BiotCouplingMatrix<dim>::biot_coefficient(const ElementProperties &element)
+  {
+    return element.zone == Zone::fracture ? 0. : element.biot;
+  }
+
+  template <int dim>
+  void
+  BiotCouplingMatrix<dim>::assemble(
+    const DamagePermeabilityCoupling<dim> &coupling)
+  {
+    const auto        &owned = dofs.locally_owned_dofs();
+    const unsigned int n     = dofs.get_fe().n_dofs_per_cell();
+    std::vector<types::global_dof_index> cell_dofs(n), columns(dim * n);
+    const auto cells_around_owned_rows = [&](const auto &visit) {
+      for (const auto &cell : dofs.active_cell_iterators())
+        if (!cell->is_artificial())
+          {
+            cell->get_dof_indices(cell_dofs);
+            for (unsigned int j = 0; j < n; ++j)
+              for (unsigned int d = 0; d < dim; ++d)
+                columns[dim * j + d] = dim * cell_dofs[j] + d;
+            visit(cell);
+          }
+    };
+    if (!has_pattern)
+      {
+        TrilinosWrappers::SparsityPattern pattern(owned,
+                                                  owned_displacement,
+                                                  dofs.get_communicator()),
+          pattern_q(owned_displacement, owned, dofs.get_communicator());
+        cells_around_owned_rows([&](const auto &) {
+          for (const auto row : cell_dofs)
+            if (owned.is_element(row))
+              {
+                pattern.add_entries(row, columns.begin(), columns.end());
+                for (unsigned int d = 0; d < dim; ++d)
+                  pattern_q.add_entries(dim * row + d,
+                                        cell_dofs.begin(),
+                                        cell_dofs.end());
+              }
+        });
+        pattern.compress();
+        pattern_q.compress();
+        matrix_qt.reinit(pattern);
+        matrix_q.reinit(pattern_q);
+        has_pattern = true;
+      }
+    matrix_qt = 0;
+    matrix_q = 0;
+    FullMatrix<double> unit;
+    cells_around_owned_rows([&](const auto &cell) {
+      // Every cell of hfpd's uniform boxes is a translate of every other,
+      // but the matrix is assembled once per set of properties only, so
+      // each cell computes its own.
+      q1_coupling_element_matrix<dim>(cell, unit);
+      const double alpha =
+        biot_coefficient(coupling[cell->active_cell_index()]);
+      for (unsigned int i = 0; i < n; ++i)
+        if (owned.is_element(cell_dofs[i]))
+          for (unsigned int k = 0; k < dim * n; ++k)
+            {
+              matrix_qt.add(cell_dofs[i], columns[k], alpha * unit(i, k));
+              // Q's rows of node i hold the entries of its columns in Q^T.
+              const unsigned int j = k / dim, d = k % dim;
+              matrix_q.add(dim * cell_dofs[i] + d,
+                           cell_dofs[j],
+                           alpha * unit(j, dim * i + d));
+            }
+    });
+    matrix_qt.compress(VectorOperation::add);
+    matrix_q.compress(VectorOperation::add);
+  }
+
+  template <int dim>
+  void
+  BiotCouplingMatrix<dim>::volume_change(
+    const TrilinosWrappers::MPI::Vector &du,
+    TrilinosWrappers::MPI::Vector       &change) const
+  {
+    matrix_qt.vmult(change, du);
+  }
+
+  template class BiotCouplingMatrix<2>;
+  template class BiotCouplingMatrix<3>;
+} // namespace hfpd

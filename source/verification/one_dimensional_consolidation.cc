@@ -1,0 +1,184 @@
+#include <hfpd/errors.h>
+#include <hfpd/verification/one_dimensional_consolidation.h>
+
+#include <cmath>
+#include <iomanip>
+
+namespace hfpd
+{
+  template <int dim>
+  OneDimensionalConsolidation<dim>::OneDimensionalConsolidation(
+    const Scene<dim> &scene,
+    const Parameters &prm)
+    : prm(prm)
+  {
+    const auto  &m     = prm.material;
+    const double E     = m.youngs_modulus;
+    const double nu    = m.poissons_ratio;
+    const double alpha = m.biot_coefficient;
+    const double S     = m.storage_coefficient;
+    if (prm.scene.kind != "consolidation")
+      throw InputError("entry 'Verification/Exact solution' = '1d "
+                       "consolidation' needs 'Scene/Kind' = consolidation.");
+    if (m.storage_model != "given" || !(S > 0))
+      throw InputError("entry 'Verification/Exact solution' = '1d "
+                       "consolidation' uses the storage S of Eqs. 4.1-4.2: "
+                       "set 'Material/Storage model' = given and 'Storage "
+                       "coefficient s_r' > 0.");
+    if (scene.solid_sides[0].type != "traction" ||
+        !scene.flow_sides[0].prescribed_pressure)
+      throw InputError("entry 'Verification/Exact solution' = '1d "
+                       "consolidation': the column is loaded and drained on "
+                       "its Left side; set 'Solid boundary conditions/Left/"
+                       "Type' = traction and 'Flow boundary conditions/Left/"
+                       "Type' = pressure.");
+    for (const double t : prm.verification.check_times)
+      if (t > prm.time.end_time)
+        throw InputError("entry 'Verification/Check times': " +
+                         std::to_string(t) + " lies after 'Time/End time'.");
+    a = (1 + nu) * (1 - 2 * nu) / (E * (1 - nu));
+    b = a / (1 + a * alpha * alpha / S);
+    v = (a - b) / (a * alpha);
+    c = m.permeability / ((a * alpha * alpha + S) * m.fluid_viscosity);
+    x0 = scene.lower_left[0];
+    L  = scene.upper_right[0] - x0;
+    P0 = prm.verification.reference_pressure;
+    Point<dim> axis;
+    for (unsigned int d = 1; d < dim; ++d)
+      axis[d] = 0.5 * (scene.lower_left[d] + scene.upper_right[d]);
+    for (const double s : {0.1, 0.25, 0.5, 0.75, 1.0})
+      {
+        p_points.push_back(axis);
+        p_points.back()[0] = x0 + s * L;
+      }
+    for (const double s : {0.0, 0.25, 0.5, 0.75})
+      {
+        u_points.push_back(axis);
+        u_points.back()[0] = x0 + s * L;
+      }
+  }
+
+  // The series converge like exp(-M^2 c t/L^2): stop when a term's decay
+  // factor falls below 1e-17.
+  template <int dim>
+  double
+  OneDimensionalConsolidation<dim>::pressure_ratio(const double x,
+                                                   const double t) const
+  {
+    if (t <= 0)
+      return x > 0 ? v : 0.;
+    double sum = 0;
+    for (unsigned int m = 0; m < 100000; ++m)
+      {
+        const double M     = (2 * m + 1) * numbers::PI / 2;
+        const double decay = std::exp(-M * M * c * t / (L * L));
+        if (decay < 1e-17)
+          break;
+        sum += std::sin(M * x / L) / (2 * m + 1) * decay;
+      }
+    return 4 * v / numbers::PI * sum;
+  }
+
+  template <int dim>
+  double
+  OneDimensionalConsolidation<dim>::settlement_ratio(const double x,
+                                                     const double t) const
+  {
+    const double s = 1 - x / L;
+    if (t <= 0)
+      return b / a * s;
+    double sum = 0;
+    for (unsigned int m = 0; m < 100000; ++m)
+      {
+        const double M     = (2 * m + 1) * numbers::PI / 2;
+        const double decay = std::exp(-M * M * c * t / (L * L));
+        if (decay < 1e-17)
+          break;
+        sum += std::cos(M * x / L) / ((2 * m + 1) * (2 * m + 1)) * decay;
+      }
+    const double c_m = (a - b) / v;
+    return c_m * v / a * (s - 8 / (numbers::PI * numbers::PI) * sum) +
+           b / a * s;
+  }
+
+  template <int dim>
+  std::vector<double>
+  OneDimensionalConsolidation<dim>::row(const Point<dim> &x,
+                                        const double      time,
+                                        const double      computed,
+                                        const double      reference) const
+  {
+    std::vector<double> values;
+    for (unsigned int d = 0; d < dim; ++d)
+      values.push_back(x[d]);
+    values.insert(values.end(),
+                  {time, computed, reference, std::abs(computed - reference)});
+    return values;
+  }
+
+  template <int dim>
+  void
+  OneDimensionalConsolidation<dim>::record(const double               time,
+                                           const std::vector<double> &p,
+                                           const std::vector<double> &u_x,
+                                           CsvFile                   &csv)
+  {
+    Check check{time, 0, 0, 0};
+    for (unsigned int k = 0; k < p_points.size(); ++k)
+      {
+        const double computed  = p[k] / P0;
+        const double reference = pressure_ratio(p_points[k][0] - x0, time);
+        check.max_pressure_error =
+          std::max(check.max_pressure_error, std::abs(computed - reference));
+        csv.row("p/P0", row(p_points[k], time, computed, reference));
+      }
+    for (unsigned int k = 0; k < u_points.size(); ++k)
+      {
+        const double computed  = u_x[k] / (a * P0 * L);
+        const double reference = settlement_ratio(u_points[k][0] - x0, time);
+        csv.row("u/(aP0L)", row(u_points[k], time, computed, reference));
+        if (k == 0)
+          {
+            check.settlement           = computed;
+            check.settlement_reference = reference;
+          }
+      }
+    checks.push_back(check);
+  }
+
+  template <int dim>
+  void
+  OneDimensionalConsolidation<dim>::print_summary(ConditionalOStream &out) const
+  {
+    const double tolerance = prm.verification.tolerance;
+    out << "Verification: 1D consolidation (paper Ex. 1), theta = "
+        << prm.time.theta << ", dt = " << prm.time.time_step
+        << " s; v = " << std::setprecision(6) << v << ", c = " << c
+        << " m^2/s" << std::endl;
+    double worst_p = 0, worst_u = 0;
+    for (const auto &check : checks)
+      {
+        const double u_error =
+          std::abs(check.settlement / check.settlement_reference - 1);
+        out << "  t = " << std::fixed << std::setprecision(1) << std::setw(6)
+            << check.time << " s: max |p/P0 - exact| = " << std::setprecision(4)
+            << check.max_pressure_error << "; top settlement u/(aP0L) = "
+            << check.settlement << " (exact " << check.settlement_reference
+            << ", rel. error " << u_error << ")" << std::endl;
+        if (check.time > 0)
+          {
+            worst_p = std::max(worst_p, check.max_pressure_error);
+            worst_u = std::max(worst_u, u_error);
+          }
+      }
+    out << "  worst for t > 0: |p/P0 - exact| = " << std::setprecision(4)
+        << worst_p << " (target <= " << tolerance
+        << "): " << (worst_p <= tolerance ? "met" : "NOT met")
+        << "; settlement " << worst_u << " (target <= " << tolerance
+        << "): " << (worst_u <= tolerance ? "met" : "NOT met") << std::endl;
+    out.get_stream().unsetf(std::ios_base::floatfield);
+  }
+
+  template class OneDimensionalConsolidation<2>;
+  template class OneDimensionalConsolidation<3>;
+} // namespace hfpd

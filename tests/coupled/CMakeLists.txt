@@ -1,0 +1,2 @@
+set(TEST_LIBRARIES hfpd_lib)
+deal_ii_pickup_tests()
