@@ -7,9 +7,7 @@
 # Usage (after scripts/hfpd.sh builds hfpd): bash scripts/verify_pressure_driven.sh
 set -euo pipefail
 cd "$(dirname "$0")/.."
-if ! dpkg -s python3-matplotlib >/dev/null 2>&1; then
-  apt-get update -q && apt-get install -y -q --no-install-recommends python3-matplotlib
-fi
+source scripts/ensure_matplotlib.sh
 results=hfpd-results
 mkdir -p doc/figures "$results"
 # The 30 MPa step alone (the test scene), once with each solver.

@@ -7,9 +7,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 # The plots need Debian's matplotlib for the system python3.
-if ! dpkg -s python3-matplotlib >/dev/null 2>&1; then
-  apt-get update -q && apt-get install -y -q --no-install-recommends python3-matplotlib
-fi
+source scripts/ensure_matplotlib.sh
 results=hfpd-results
 mkdir -p doc/figures "$results"
 sed -e 's/set Theta     = 0.5/set Theta     = 1/' \
