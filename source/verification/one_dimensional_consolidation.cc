@@ -59,14 +59,13 @@ namespace hfpd
   }
 
   // The series converge like exp(-M^2 c t/L^2): stop when a term's decay
-  // factor falls below 1e-17.
+  // factor falls below 1e-17. term(m, M) is the m-th term without it.
   template <int dim>
+  template <typename Term>
   double
-  OneDimensionalConsolidation<dim>::pressure_ratio(const double x,
-                                                   const double t) const
+  OneDimensionalConsolidation<dim>::series(const double t,
+                                           const Term  &term) const
   {
-    if (t <= 0)
-      return x > 0 ? v : 0.;
     double sum = 0;
     for (unsigned int m = 0; m < 100000; ++m)
       {
@@ -74,9 +73,22 @@ namespace hfpd
         const double decay = std::exp(-M * M * c * t / (L * L));
         if (decay < 1e-17)
           break;
-        sum += std::sin(M * x / L) / (2 * m + 1) * decay;
+        sum += term(m, M) * decay;
       }
-    return 4 * v / numbers::PI * sum;
+    return sum;
+  }
+
+  template <int dim>
+  double
+  OneDimensionalConsolidation<dim>::pressure_ratio(const double x,
+                                                   const double t) const
+  {
+    if (t <= 0)
+      return x > 0 ? v : 0.;
+    return 4 * v / numbers::PI *
+           series(t, [&](const unsigned int m, const double M) {
+             return std::sin(M * x / L) / (2 * m + 1);
+           });
   }
 
   template <int dim>
@@ -87,15 +99,9 @@ namespace hfpd
     const double s = 1 - x / L;
     if (t <= 0)
       return b / a * s;
-    double sum = 0;
-    for (unsigned int m = 0; m < 100000; ++m)
-      {
-        const double M     = (2 * m + 1) * numbers::PI / 2;
-        const double decay = std::exp(-M * M * c * t / (L * L));
-        if (decay < 1e-17)
-          break;
-        sum += std::cos(M * x / L) / ((2 * m + 1) * (2 * m + 1)) * decay;
-      }
+    const double sum = series(t, [&](const unsigned int m, const double M) {
+      return std::cos(M * x / L) / ((2 * m + 1) * (2 * m + 1));
+    });
     const double c_m = (a - b) / v;
     return c_m * v / a * (s - 8 / (numbers::PI * numbers::PI) * sum) +
            b / a * s;

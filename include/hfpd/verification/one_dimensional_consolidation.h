@@ -69,6 +69,11 @@ namespace hfpd
     double a, b, v, c, L;
 
   private:
+    /// sum_m term(m, M) exp(-M^2 c t/L^2), M = (2m+1) pi/2.
+    template <typename Term>
+    double
+    series(const double t, const Term &term) const;
+
     /// One verification.csv row at point @p x.
     std::vector<double>
     row(const Point<dim> &x,
