@@ -85,8 +85,9 @@ namespace hfpd
     const auto  &constraints = flow.pressure_constraints();
     const double alpha       = prm.material.biot_coefficient;
     jacobian                 = 0;
-    std::vector<std::int32_t> columns, slot(pd.n_local_nodes(), -1);
-    std::vector<double>       blocks, pore;
+    std::vector<std::int32_t> columns, pore_columns,
+      slot(pd.n_local_nodes(), -1);
+    std::vector<double> blocks, pore;
     std::vector<types::global_dof_index> cols;
     std::vector<double>                  values;
     const auto add_row = [&](const types::global_dof_index row) {
@@ -98,7 +99,7 @@ namespace hfpd
       {
         const auto g = pd.global_index[i];
         forces.tangent_row(i, columns, blocks, slot);
-        std::vector<std::int32_t> pore_columns;
+        pore_columns.clear();
         if (!fe_pore_force)
           forces.pore_pressure_row(i,
                                    solid.alpha_p_field(),
