@@ -14,6 +14,8 @@
 #include <deal.II/numerics/data_out.h>
 #include <deal.II/particles/data_out.h>
 
+#include <hfpd/coupling/crack_aperture.h>
+#include <hfpd/coupling/fracture_zone_cluster.h>
 #include <hfpd/hydraulic_fracture_problem.h>
 #include <hfpd/verification/single_crack_diffusion.h>
 
@@ -88,8 +90,37 @@ namespace hfpd
     if (prm.scene.kind == "consolidation")
       consolidation = std::make_unique<MonolithicConsolidation<dim>>(
         flow, *quasi_static, prm);
+    if (prm.scene.kind == "fluid driven")
+      {
+        staggered = std::make_unique<StaggeredHydraulicFracture<dim>>(
+          flow, *quasi_static, prm);
+        // The crack mouth: across the crack the injection point lies on
+        // (the first initial crack; a horizontal crack if there is none).
+        const Point<dim> &x0 = scene.sources.front().location;
+        mouth_normal[1]      = 1;
+        if (!scene.initial_cracks.empty())
+          {
+            const auto  &c = scene.initial_cracks.front();
+            const double t = c.length();
+            mouth_normal[0] = -(c.b[1] - c.a[1]) / t;
+            mouth_normal[1] = (c.b[0] - c.a[0]) / t;
+          }
+        injection_point =
+          std::make_unique<PointEvaluator<dim>>(flow.dof_handler(),
+                                                std::vector<Point<dim>>{x0});
+        mouth_points = std::make_unique<PointEvaluator<dim>>(
+          flow.dof_handler(),
+          std::vector<Point<dim>>{x0 - 0.5 * scene.dx * mouth_normal,
+                                  x0 + 0.5 * scene.dx * mouth_normal});
+      }
+    if (solid && coupling.aperture_from_bonds())
+      node_aperture.reinit(flow.dof_handler().locally_owned_dofs(),
+                           flow.locally_relevant_dofs(),
+                           comm);
     properties_changed =
-      coupling.update(flow.dof_handler(), solid ? &node_damage : nullptr);
+      coupling.update(flow.dof_handler(),
+                      solid ? &node_damage : nullptr,
+                      node_aperture.size() ? &node_aperture : nullptr);
 
     probe_evaluator =
       std::make_unique<PointEvaluator<dim>>(flow.dof_handler(), scene.probes);
@@ -114,6 +145,35 @@ namespace hfpd
     solid->copy_damage_to(owned);
     owned.compress(VectorOperation::insert);
     node_damage = owned;
+  }
+
+  template <int dim>
+  void
+  HydraulicFractureProblem<dim>::update_properties(const bool bonds_broke)
+  {
+    TimerOutput::Scope t(timer, "coupling (damage to properties)");
+    if (bonds_broke)
+      update_damage_field();
+    if (coupling.aperture_from_bonds())
+      {
+        TrilinosWrappers::MPI::Vector owned(
+          flow.dof_handler().locally_owned_dofs(), comm);
+        compute_node_apertures(*solid,
+                               quasi_static->displacement(),
+                               quasi_static->critical_stretch(),
+                               owned);
+        owned.compress(VectorOperation::insert);
+        node_aperture = owned;
+      }
+    else if (!bonds_broke)
+      {
+        properties_changed = false;
+        return;
+      }
+    properties_changed =
+      coupling.update(flow.dof_handler(),
+                      &node_damage,
+                      node_aperture.size() ? &node_aperture : nullptr);
   }
 
   // @sect4{Verification set-up (paper Ex. 2)}
@@ -152,8 +212,9 @@ namespace hfpd
     const LineSegment &crack = scene.initial_cracks.front();
     crack_length             = crack.length();
     const double D =
-      coupling.fracture_permeability(scene.dx) /
-      (prm.material.fluid_viscosity * coupling.fracture_storage());
+      coupling.fracture_permeability(coupling.given_aperture(), scene.dx) /
+      (prm.material.fluid_viscosity *
+       coupling.fracture_storage(coupling.given_aperture(), scene.dx));
     for (const double T_d : prm.verification.dimensionless_times)
       {
         const double t = T_d * crack_length * crack_length / D;
@@ -210,6 +271,12 @@ namespace hfpd
                          "fracture_zone_x_min,fracture_zone_x_max" :
                        prm.scene.kind == "consolidation" ?
                          ",skeleton_volume_change,residual_u,residual_p" :
+                       prm.scene.kind == "fluid driven" ?
+                         ",injection_pressure,crack_mouth_opening,"
+                         "crack_length,crack_cells,crack_x_min,crack_x_max,"
+                         "crack_y_min,crack_y_max,max_aperture,bonds_broken,"
+                         "solid_solves,solid_iterations,solid_cg_iterations,"
+                         "frozen_nodes,skeleton_volume_change,coupling_iterations" :
                          ""),
                     root);
     std::string header = "time";
@@ -265,6 +332,8 @@ namespace hfpd
     data_out.add_data_vector(flow.pressure(), "pressure");
     if (solid)
       data_out.add_data_vector(node_damage, "node_damage");
+    if (node_aperture.size())
+      data_out.add_data_vector(node_aperture, "node_aperture");
     std::vector<TrilinosWrappers::MPI::Vector> displacement;
     if (quasi_static)
       {
@@ -275,7 +344,7 @@ namespace hfpd
                                    std::string("u_") + "xyz"[d]);
       }
     Vector<float> zone(tria.n_active_cells()), permeability(zone.size()),
-      damage(zone.size()), rank(zone.size());
+      damage(zone.size()), aperture(zone.size()), rank(zone.size());
     for (const auto &cell : tria.active_cell_iterators())
       if (cell->is_locally_owned())
         {
@@ -284,11 +353,13 @@ namespace hfpd
           zone[i]         = static_cast<float>(p.zone);
           permeability[i] = p.permeability;
           damage[i]       = p.damage;
+          aperture[i]     = p.aperture;
           rank[i]         = tria.locally_owned_subdomain();
         }
     data_out.add_data_vector(zone, "zone");
     data_out.add_data_vector(permeability, "permeability");
     data_out.add_data_vector(damage, "element_damage");
+    data_out.add_data_vector(aperture, "element_aperture");
     data_out.add_data_vector(rank, "mpi_rank");
     data_out.build_patches();
     // One .pvtu per output step and a .pvd time record beside it, for the
@@ -346,6 +417,7 @@ namespace hfpd
                 std::abs(injected) + std::abs(boundary_inflow),
                 1e-300});
     const double error = (stored - injected - boundary_inflow) / scale;
+    last_balance_error = error;
     const auto  &p     = flow.pressure();
     // Owned and ghost entries: the ghosts are other ranks' owned values, so
     // the global extremes are the same.
@@ -679,14 +751,7 @@ namespace hfpd
           }
         time = (std::abs(time + dt - end) <= tiny) ? end : time + dt;
         ++step;
-        properties_changed = false;
-        if (solid_report.bonds_broken > 0)
-          {
-            TimerOutput::Scope t(timer, "coupling (damage to properties)");
-            update_damage_field();
-            properties_changed =
-              coupling.update(flow.dof_handler(), &node_damage);
-          }
+        update_properties(solid_report.bonds_broken > 0);
         if (solid_report.cascade_capped && !is_quiet())
           pcout << "step " << step << ": the cascade reached 'Solid/Maximum "
                 << "cascade rounds' = " << prm.solid.max_cascade_rounds
@@ -828,6 +893,118 @@ namespace hfpd
       }
   }
 
+  // @sect4{The fluid-driven scene (paper Sect. 3.4.3, Ex. 5 and 6)}
+  //
+  // Injection at a point drives the crack. Each step follows the flow
+  // chart of the paper's Fig. 3: the pressure with the skeleton's lagged
+  // volume change, the solid with bond breaking (StaggeredHydraulicFracture),
+  // then damage, zones, aperture and permeability for the next step
+  // (update_properties). Unlike the pressure-driven scene nothing is
+  // prescribed on the crack: its pressure is what the injected fluid makes.
+  template <int dim>
+  std::vector<double>
+  HydraulicFractureProblem<dim>::fluid_driven_columns(
+    const typename StaggeredHydraulicFracture<dim>::Report &report)
+  {
+    const double p_injection = injection_point->evaluate(flow.pressure())[0];
+    double       mouth       = 0;
+    for (unsigned int d = 0; d < dim; ++d)
+      {
+        const auto u = mouth_points->evaluate(displacement_component(d));
+        mouth += (u[1] - u[0]) * mouth_normal[d];
+      }
+    const auto cluster =
+      FractureZoneCluster<dim>::around(scene.sources.front().location,
+                                       tria,
+                                       coupling,
+                                       scene.lower_left,
+                                       scene.dx);
+    double max_aperture = 0;
+    if (node_aperture.size())
+      max_aperture = node_aperture.linfty_norm();
+    return {p_injection,
+            mouth,
+            cluster.length,
+            double(cluster.n_cells),
+            cluster.lower[0],
+            cluster.upper[0],
+            cluster.lower[1],
+            cluster.upper[1],
+            max_aperture,
+            double(report.solid.bonds_broken),
+            double(report.solid.solves),
+            double(report.solid.iterations),
+            double(report.solid.linear_iterations),
+            double(report.solid.frozen_nodes),
+            report.flow.skeleton_change,
+            double(report.coupling_iterations)};
+  }
+
+  template <int dim>
+  void
+  HydraulicFractureProblem<dim>::run_fluid_driven()
+  {
+    const std::vector<double> stops = stop_times();
+    const double              end   = prm.time.end_time;
+    const double              tiny  = 1e-9 * prm.time.time_step;
+    double                    time  = 0;
+    unsigned int              step  = 0;
+    fluid_driven_history          = std::make_unique<FluidDrivenHistory>(
+      scene.sources.front().location[0], scene.dx);
+    write_vtu(0.);
+    record_samples(0.);
+    while (time < end - tiny)
+      {
+        const double dt = step_size(time, stops);
+        typename StaggeredHydraulicFracture<dim>::Report report;
+        {
+          TimerOutput::Scope t(timer, "staggered step (flow and solid)");
+          report =
+            staggered->advance(time, dt, coupling, properties_changed, step + 1);
+        }
+        time = (std::abs(time + dt - end) <= tiny) ? end : time + dt;
+        ++step;
+        if (report.solid.cascade_capped && !is_quiet())
+          pcout << "step " << step << ": the cascade reached 'Solid/Maximum "
+                << "cascade rounds' = " << prm.solid.max_cascade_rounds
+                << "; bonds beyond s_c remain for the next step" << std::endl;
+        update_properties(report.solid.bonds_broken > 0);
+        const auto columns = fluid_driven_columns(report);
+        record_step(step, time, dt, report.flow, columns);
+        record_samples(time);
+        const bool last   = time >= end - tiny;
+        const bool sample = std::any_of(
+          prm.output.sample_times.begin(),
+          prm.output.sample_times.end(),
+          [&](const double t) { return std::abs(t - time) <= tiny; });
+        fluid_driven_history->record({time,
+                                      columns[0],
+                                      columns[1],
+                                      columns[2],
+                                      columns[4],
+                                      columns[5],
+                                      static_cast<unsigned int>(columns[9]),
+                                      report.coupling_iterations,
+                                      last_balance_error},
+                                     sample);
+        if (step % prm.output.interval == 0 || last || sample)
+          {
+            write_vtu(time);
+            if (!is_quiet())
+              pcout << "step " << std::setw(6) << step << "  t = "
+                    << std::scientific << std::setprecision(4) << time
+                    << " s  p_inj = " << columns[0] << " Pa  CMOD "
+                    << columns[1] << " m  crack " << std::fixed
+                    << std::setprecision(3) << columns[2] << " m  CG "
+                    << report.flow.linear_iterations << "/"
+                    << report.solid.linear_iterations << "  coupling it "
+                    << report.coupling_iterations << "  bonds broken "
+                    << report.solid.bonds_broken << std::endl;
+            pcout.get_stream().unsetf(std::ios_base::floatfield);
+          }
+      }
+  }
+
   // @sect4{run()}
   template <int dim>
   void
@@ -852,11 +1029,15 @@ namespace hfpd
       run_pressure_driven();
     else if (prm.scene.kind == "consolidation")
       run_consolidation();
+    else if (prm.scene.kind == "fluid driven")
+      run_fluid_driven();
     print_verification_summary();
     if (sneddon)
       sneddon->print_summary(pcout);
     if (column)
       column->print_summary(pcout);
+    if (fluid_driven_history)
+      fluid_driven_history->print(pcout);
     if (prm.output.timing)
       {
         timer.print_wall_time_statistics(comm);

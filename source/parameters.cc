@@ -25,7 +25,8 @@ namespace hfpd
     // renumbering anything.
     static const std::vector<std::string> kinds = {"flow only",
                                                    "consolidation",
-                                                   "pressure driven"};
+                                                   "pressure driven",
+                                                   "fluid driven"};
     return kinds;
   }
 
@@ -66,7 +67,11 @@ namespace hfpd
                       "theta scheme, paper Sect. 3.4.1); no bonds break. "
                       "'pressure driven': a prescribed crack pressure, the "
                       "fluid seeping into the rock, and the quasi-static PD "
-                      "solid breaking bonds (paper Sect. 4.3).");
+                      "solid breaking bonds (paper Sect. 4.3). 'fluid "
+                      "driven': injection drives the crack; the staggered "
+                      "scheme of paper Sect. 3.4.3 (the flow step with the "
+                      "skeleton's lagged volume change, then the solid with "
+                      "bond breaking, then damage, zones and aperture).");
     prm.declare_entry("Output directory",
                       "hfpd-results",
                       Anything(),
@@ -254,7 +259,19 @@ namespace hfpd
     prm.declare_entry("Aperture a",
                       "3e-5",
                       Double(0),
-                      "Crack aperture used by the permeability law [m].");
+                      "Crack aperture used by the permeability law [m]; with "
+                      "'Aperture model = from bonds', the smallest aperture "
+                      "an element gets (the hydraulic aperture of a closed "
+                      "crack).");
+    prm.declare_entry(
+      "Aperture model",
+      "given",
+      Selection("given|from bonds"),
+      "'given': every element uses 'Aperture a'. 'from bonds': paper "
+      "Algorithm 1, each step: a node's aperture is the mean of "
+      "a_ij = |xi|^d cos(beta) - |xi|^o over its broken bonds with stretch "
+      ">= s_c and a_ij >= 0, an element's the mean of its nodes' (at least "
+      "'Aperture a'). Needs a moving skeleton (not 'flow only').");
     prm.declare_entry("Damage threshold c1",
                       "0.2",
                       Double(0, 1),
@@ -275,6 +292,7 @@ namespace hfpd
     prm.enter_subsection("Fracture flow");
     permeability_law = prm.get("Permeability law");
     aperture         = prm.get_double("Aperture a");
+    aperture_model   = prm.get("Aperture model");
     c1               = prm.get_double("Damage threshold c1");
     c2               = prm.get_double("Damage threshold c2");
     prm.leave_subsection();
@@ -466,6 +484,49 @@ namespace hfpd
   {
     prm.enter_subsection("Pressure driven");
     crack_pressure = prm.get("Crack pressure");
+    prm.leave_subsection();
+  }
+
+  void
+  FluidDrivenParameters::declare(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Fluid driven");
+    prm.declare_entry(
+      "Coupling scheme",
+      "fixed stress",
+      Selection("staggered|stabilised staggered|fixed stress"),
+      "How the flow and the solid are coupled within a step. 'staggered': "
+      "the paper's Sect. 3.4.3, one flow solve with the skeleton's lagged "
+      "volume change Q^T (u^n - u^{n-1}), then one solid solve; it is "
+      "stable only for a weak coupling, alpha^2/(S K_dr) below about 1 "
+      "(doc/theory.md section 8). 'stabilised staggered': the same single "
+      "pass with beta (dp^{n+1} - dp^n), beta = alpha^2/K_dr, added to the "
+      "flow row, which damps the lagged coupling for any strength at the "
+      "cost of one pass. 'fixed stress': the same two solves "
+      "iterated within the step with the fixed-stress storage "
+      "alpha^2/K_dr added to the flow matrix, until the pressure stops "
+      "changing; it converges to the implicit coupled step for any "
+      "coupling strength.");
+    prm.declare_entry("Coupling tolerance",
+                      "1e-6",
+                      Double(0),
+                      "'fixed stress': stop when max |p^{k+1} - p^k| <= "
+                      "tolerance * max |p^{k+1} - p^n|.");
+    prm.declare_entry("Maximum coupling iterations",
+                      "50",
+                      Integer(1),
+                      "'fixed stress': iterations per step before the run "
+                      "stops with an error.");
+    prm.leave_subsection();
+  }
+
+  void
+  FluidDrivenParameters::parse(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Fluid driven");
+    coupling_scheme    = prm.get("Coupling scheme");
+    tolerance          = prm.get_double("Coupling tolerance");
+    max_iterations     = prm.get_integer("Maximum coupling iterations");
     prm.leave_subsection();
   }
 
@@ -710,6 +771,7 @@ namespace hfpd
     SolidBoundaryParameters::declare(prm);
     SolidParameters::declare(prm);
     PressureDrivenParameters::declare(prm);
+    FluidDrivenParameters::declare(prm);
     InjectionParameters::declare(prm);
     TimeParameters::declare(prm);
     LinearSolverParameters::declare(prm);
@@ -731,6 +793,7 @@ namespace hfpd
     solid_boundary.parse(prm);
     solid.parse(prm);
     pressure_driven.parse(prm);
+    fluid_driven.parse(prm);
     injection.parse(prm);
     time.parse(prm);
     linear_solver.parse(prm);

@@ -226,6 +226,11 @@ namespace hfpd
       throw InputError("Scene/Kind = pressure driven: the crack pressure acts "
                        "on an initial crack, but 'Cracks/Initial cracks' is "
                        "empty.");
+    if (prm.fracture.aperture_model == "from bonds" &&
+        prm.scene.kind == "flow only")
+      throw InputError("entry 'Fracture flow/Aperture model' = from bonds "
+                       "needs a moving skeleton, but 'Scene/Kind' = flow "
+                       "only; use 'given', or a scene kind with a solid.");
 
     const auto points = split(prm.injection.points, ';');
     const auto rates  = split(prm.injection.rates, ';');
@@ -245,6 +250,10 @@ namespace hfpd
         source.rate = make_function<1>(rates[i], "Injection/Rates", "t", false);
         sources.push_back(source);
       }
+    if (prm.scene.kind == "fluid driven" && sources.empty())
+      throw InputError("Scene/Kind = fluid driven: injection drives the "
+                       "crack, but 'Injection/Points' is empty; give at "
+                       "least one point and its rate.");
 
     for (const auto &text : split(prm.output.probe_points, ';'))
       {

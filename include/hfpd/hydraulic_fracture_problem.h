@@ -10,7 +10,9 @@
 #include <deal.II/distributed/tria.h>
 #include <deal.II/lac/trilinos_vector.h>
 
+#include <hfpd/coupled/fluid_driven_history.h>
 #include <hfpd/coupled/monolithic_consolidation.h>
+#include <hfpd/coupled/staggered_hydraulic_fracture.h>
 #include <hfpd/coupling/damage_permeability_coupling.h>
 #include <hfpd/flow/darcy_flow.h>
 #include <hfpd/output/csv_file.h>
@@ -58,6 +60,17 @@ namespace hfpd
     run_pressure_driven();
     void
     run_consolidation();
+    void
+    run_fluid_driven();
+    /// Step 3 of the staggered chart: damage (if bonds broke), aperture
+    /// (with 'Aperture model = from bonds') and the element properties;
+    /// sets properties_changed.
+    void
+    update_properties(const bool bonds_broke);
+    /// The fluid-driven columns of statistics.csv for this step.
+    std::vector<double>
+    fluid_driven_columns(
+      const typename StaggeredHydraulicFracture<dim>::Report &report);
     /// Component @p d of the displacement as a ghosted Q1 field.
     TrilinosWrappers::MPI::Vector
     displacement_component(const unsigned int d) const;
@@ -107,11 +120,18 @@ namespace hfpd
     std::unique_ptr<PeridynamicSolid<dim>>    solid;
     std::unique_ptr<QuasiStaticSolver<dim>>   quasi_static;
     std::unique_ptr<MonolithicConsolidation<dim>> consolidation;
+    std::unique_ptr<StaggeredHydraulicFracture<dim>> staggered;
     std::unique_ptr<SneddonOpening<dim>>      sneddon;
     std::unique_ptr<OneDimensionalConsolidation<dim>> column;
     std::unique_ptr<PointEvaluator<dim>> column_pressure_points,
       column_displacement_points;
     TrilinosWrappers::MPI::Vector             node_damage; // ghosted
+    TrilinosWrappers::MPI::Vector             node_aperture; // ghosted
+    /// Fluid driven: the first injection point, and the two points half a
+    /// cell either side of the crack there (the crack mouth).
+    std::unique_ptr<PointEvaluator<dim>> injection_point, mouth_points;
+    Tensor<1, dim>                       mouth_normal;
+    std::unique_ptr<FluidDrivenHistory>  fluid_driven_history;
     bool                                      properties_changed = true;
 
     // Output.
@@ -122,6 +142,7 @@ namespace hfpd
     std::unique_ptr<PointEvaluator<dim>> probe_evaluator;
     std::vector<std::unique_ptr<PointEvaluator<dim>>> line_evaluators;
     double injected = 0, boundary_inflow = 0, stored = 0; // cumulative volumes
+    double last_balance_error = 0;
 
     // Verification against an exact solution (paper Ex. 2).
     struct VerificationTime

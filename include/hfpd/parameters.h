@@ -83,6 +83,7 @@ namespace hfpd
   {
     std::string permeability_law;
     double      aperture;
+    std::string aperture_model;
     double      c1;
     double      c2;
     static void
@@ -148,6 +149,18 @@ namespace hfpd
   struct PressureDrivenParameters
   {
     std::string crack_pressure; // function of t
+    static void
+    declare(ParameterHandler &prm);
+    void
+    parse(ParameterHandler &prm);
+  };
+
+  struct FluidDrivenParameters
+  {
+    std::string  coupling_scheme; // staggered | fixed stress
+    double       tolerance;
+    unsigned int max_iterations;
+
     static void
     declare(ParameterHandler &prm);
     void
@@ -231,6 +244,7 @@ namespace hfpd
     SolidBoundaryParameters  solid_boundary;
     SolidParameters          solid;
     PressureDrivenParameters pressure_driven;
+    FluidDrivenParameters    fluid_driven;
     InjectionParameters      injection;
     TimeParameters         time;
     LinearSolverParameters linear_solver;

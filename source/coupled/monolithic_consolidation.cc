@@ -158,20 +158,6 @@ namespace hfpd
   }
 
   template <int dim>
-  void
-  MonolithicConsolidation<dim>::displacement_change(
-    const std::vector<double>     &u_old,
-    TrilinosWrappers::MPI::Vector &du) const
-  {
-    const auto &pd = solid.peridynamic_solid();
-    const auto &u  = solid.displacement();
-    for (std::size_t i = 0; i < pd.n_owned_nodes(); ++i)
-      for (unsigned int d = 0; d < dim; ++d)
-        du[dim * pd.global_index[i] + d] = u[dim * i + d] - u_old[dim * i + d];
-    du.compress(VectorOperation::insert);
-  }
-
-  template <int dim>
   typename MonolithicConsolidation<dim>::Report
   MonolithicConsolidation<dim>::advance(
     const double                           time,
@@ -240,7 +226,7 @@ namespace hfpd
                 }
             norm_u = std::sqrt(Utilities::MPI::sum(norm2, comm));
           }
-        displacement_change(u_old, du);
+        solid.displacement_change(u_old, du);
         biot.volume_change(du, volume);
         flow.step_matrix().vmult(r_p, p);
         r_p.sadd(-1., 1., flow.step_rhs());
@@ -259,9 +245,9 @@ namespace hfpd
             // the fluid volume the skeleton holds in total, Q^T u, keeps
             // the fluid row's reference finite.
             TrilinosWrappers::MPI::Vector held(volume);
-            displacement_change(std::vector<double>(u.size(), 0.), du);
+            solid.displacement_change(std::vector<double>(u.size(), 0.), du);
             biot.volume_change(du, held);
-            displacement_change(u_old, du);
+            solid.displacement_change(u_old, du);
             reference_u = std::max(norm_u, load_u);
             reference_p = std::max({norm_p,
                                     flow.step_rhs().l2_norm(),

@@ -9,6 +9,7 @@ namespace hfpd
     : c1(prm.fracture.c1)
     , c2(prm.fracture.c2)
     , aperture(prm.fracture.aperture)
+    , from_bonds(prm.fracture.aperture_model == "from bonds")
     , law(PermeabilityLaw::create(prm.fracture.permeability_law))
   {
     const auto  &m     = prm.material;
@@ -32,9 +33,9 @@ namespace hfpd
         "matrix). Give k_r > 0, or a storage s_r > 0 (n_r > 0 or alpha < 1 "
         "with 'biot', or 'Storage coefficient s_r' > 0 with 'given').");
     reservoir_properties = {m.permeability, storage, alpha, m.porosity};
-    // The fracture zone is filled with fluid: n_f = 1 and alpha_f = 1
-    // (paper Sect. 2.2), so Eq. 2.2.2 leaves s_f = 1/K_w.
-    fracture_properties_storage = 1. / m.fluid_bulk_modulus;
+    // The crack is filled with fluid: n_f = 1 and alpha_f = 1 (paper
+    // Sect. 2.2), so Eq. 2.2.2 leaves 1/K_w for its share of the element.
+    fluid_storage = 1. / m.fluid_bulk_modulus;
   }
 
   template <int dim>
@@ -71,12 +72,13 @@ namespace hfpd
   {
     ElementProperties p;
     p.damage           = phi;
+    p.aperture         = a;
     p.zone             = zone_of(phi, c1, c2);
     p.chi_f            = fracture_indicator(phi, c1, c2);
     const double chi_r = 1. - p.chi_f;
     const auto  &r     = reservoir_properties;
-    p.permeability = chi_r * r.permeability + p.chi_f * law->permeability(a, h);
-    p.storage      = chi_r * r.storage + p.chi_f * fracture_properties_storage;
+    p.permeability = chi_r * r.permeability + p.chi_f * fracture_permeability(a, h);
+    p.storage      = chi_r * r.storage + p.chi_f * fracture_storage(a, h);
     p.biot         = chi_r * r.biot + p.chi_f * 1.;
     p.porosity     = chi_r * r.porosity + p.chi_f * 1.;
     return p;
@@ -86,7 +88,8 @@ namespace hfpd
   bool
   DamagePermeabilityCoupling<dim>::update(
     const DoFHandler<dim>               &node_dofs,
-    const TrilinosWrappers::MPI::Vector *node_damage)
+    const TrilinosWrappers::MPI::Vector *node_damage,
+    const TrilinosWrappers::MPI::Vector *node_aperture)
   {
     const auto &tria = node_dofs.get_triangulation();
     // The first call, or a new mesh, always counts as a change.
@@ -108,8 +111,18 @@ namespace hfpd
                 phi += (*node_damage)[dof];
               phi /= dofs.size();
             }
+          // The element's aperture follows from its nodes (their mean).
+          double a = aperture;
+          if (from_bonds && node_aperture)
+            {
+              cell->get_dof_indices(dofs);
+              double sum = 0;
+              for (const auto dof : dofs)
+                sum += (*node_aperture)[dof];
+              a = std::max(aperture, sum / dofs.size());
+            }
           const ElementProperties p =
-            properties(phi, aperture, cell->minimum_vertex_distance());
+            properties(phi, a, cell->minimum_vertex_distance());
           ElementProperties &old = cells[cell->active_cell_index()];
           changed = changed || old.permeability != p.permeability ||
                     old.storage != p.storage;

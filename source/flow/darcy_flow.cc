@@ -8,6 +8,7 @@
 #include <deal.II/lac/trilinos_sparsity_pattern.h>
 #include <deal.II/numerics/vector_tools.h>
 
+#include <hfpd/flow/biot_coupling_matrix.h>
 #include <hfpd/flow/darcy_flow.h>
 #include <hfpd/flow/q1_element_matrices.h>
 
@@ -189,6 +190,22 @@ namespace hfpd
 
   template <int dim>
   void
+  DarcyFlow<dim>::set_fixed_stress_compliance(const double compliance)
+  {
+    fixed_stress_compliance = compliance;
+    matrix_dt               = -1; // the matrix changes
+  }
+
+  template <int dim>
+  double
+  DarcyFlow<dim>::fixed_stress_storage(const ElementProperties &element) const
+  {
+    const double alpha = BiotCouplingMatrix<dim>::biot_coefficient(element);
+    return fixed_stress_compliance * alpha * alpha;
+  }
+
+  template <int dim>
+  void
   DarcyFlow<dim>::assemble(const double                           time,
                            const double                           dt,
                            const DamagePermeabilityCoupling<dim> &coupling,
@@ -220,18 +237,30 @@ namespace hfpd
         {
           const auto  &p = coupling[cell->active_cell_index()];
           const double s = p.storage, h = p.permeability / mu_w;
+          const double beta = fixed_stress_storage(p);
           for (unsigned int i = 0; i < n; ++i)
             for (unsigned int j = 0; j < n; ++j)
               {
-                A(i, j) = s * mass(i, j) + theta * dt * h * stiffness(i, j);
+                A(i, j) = (s + beta) * mass(i, j) +
+                          theta * dt * h * stiffness(i, j);
                 B(i, j) =
                   s * mass(i, j) - (1 - theta) * dt * h * stiffness(i, j);
               }
           cell->get_dof_indices(dof_indices);
           for (unsigned int i = 0; i < n; ++i)
             local_old(i) = p_old_local[lid[i]];
-          lid += n;
           B.vmult(local_rhs, local_old);
+          if (beta > 0)
+            {
+              // + beta M p^k (p^k = p^n on the first pass).
+              const double *p_k = fixed_stress_iterate ?
+                                    fixed_stress_iterate->trilinos_vector()[0] :
+                                    p_old_local;
+              for (unsigned int i = 0; i < n; ++i)
+                for (unsigned int j = 0; j < n; ++j)
+                  local_rhs(i) += beta * mass(i, j) * p_k[lid[j]];
+            }
+          lid += n;
 
           // Inflow through flux sides, theta-weighted in time.
           add_boundary_inflow(cell, time, dt, face_values, local_rhs);
@@ -419,9 +448,20 @@ namespace hfpd
   DarcyFlow<dim>::advance(const double                           time,
                           const double                           dt,
                           const DamagePermeabilityCoupling<dim> &coupling,
-                          const bool properties_changed)
+                          const bool properties_changed,
+                          const TrilinosWrappers::MPI::Vector *skeleton_change,
+                          const TrilinosWrappers::MPI::Vector *iterate)
   {
+    fixed_stress_iterate = iterate;
     assemble_step(time, dt, coupling, properties_changed);
+    fixed_stress_iterate = nullptr;
+    if (skeleton_change)
+      {
+        // Prescribed rows keep their values: only the free rows see it.
+        TrilinosWrappers::MPI::Vector free_part(*skeleton_change);
+        constraints.set_zero(free_part);
+        system_rhs.add(-1. / matrix_scale, free_part);
+      }
     unsigned int iterations = 0;
     try
       {
@@ -440,7 +480,7 @@ namespace hfpd
         throw NumericalError(message.str());
       }
     StepReport report =
-      complete_step(solution, time, dt, coupling, nullptr);
+      complete_step(solution, time, dt, coupling, skeleton_change);
     report.linear_iterations = iterations;
     return report;
   }

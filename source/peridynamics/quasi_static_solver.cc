@@ -283,6 +283,18 @@ namespace hfpd
     return total;
   }
 
+  template <int dim>
+  void
+  QuasiStaticSolver<dim>::displacement_change(
+    const std::vector<double>     &u_old,
+    TrilinosWrappers::MPI::Vector &du) const
+  {
+    for (std::size_t i = 0; i < solid.n_owned_nodes(); ++i)
+      for (unsigned int d = 0; d < dim; ++d)
+        du[dim * solid.global_index[i] + d] = u[dim * i + d] - u_old[dim * i + d];
+    du.compress(VectorOperation::insert);
+  }
+
   template class QuasiStaticSolver<2>;
   template class QuasiStaticSolver<3>;
 } // namespace hfpd

@@ -78,6 +78,14 @@ main(int argc, char **argv)
             "no storage and no permeability",
             "subsection Material\n set Permeability k_r = 0\n"
             " set Porosity n_r = 0\n set Biot coefficient alpha = 1\nend\n");
+  try_input(log,
+            "fluid driven without an injection point",
+            "subsection Scene\n set Kind = fluid driven\nend\n"
+            "subsection Solid boundary conditions\n subsection Left\n"
+            "  set Type = fixed\n end\nend\n");
+  try_input(log,
+            "aperture from bonds in a flow-only scene",
+            "subsection Fracture flow\n set Aperture model = from bonds\nend\n");
   try_input(
     log,
     "a valid scene",

@@ -81,11 +81,6 @@ namespace hfpd
     make_pattern();
     void
     assemble_jacobian();
-    /// The displacement increment u - u_old as a vector on the DoFs
-    /// dim g + d of the owned nodes.
-    void
-    displacement_change(const std::vector<double>     &u_old,
-                        TrilinosWrappers::MPI::Vector &du) const;
     types::global_dof_index
     block_index(const types::global_dof_index node, const unsigned int c) const
     {

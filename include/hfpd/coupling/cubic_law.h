@@ -17,6 +17,13 @@ namespace hfpd
     {
       return aperture * aperture / 12.;
     }
+
+    /// The element is the crack: all fluid, s_f = 1/K_w (paper Sect. 2.2).
+    double
+    fluid_fraction(const double, const double) const override
+    {
+      return 1.;
+    }
   };
 } // namespace hfpd
 

@@ -3,7 +3,9 @@
 // Each step: node damage -> element damage (mean of the cell's vertices) ->
 // zone (reservoir phi <= c1, fracture phi >= c2, transition between; paper
 // Sect. 2.2) -> permeability, storage, Biot coefficient and porosity by the
-// linear indicator functions of Eqs. 2.2.4-2.2.6.
+// linear indicator functions of Eqs. 2.2.4-2.2.6. The crack aperture is
+// either given ('Aperture model = given') or the mean of the element's
+// node apertures from broken bonds (paper Algorithm 1, crack_aperture.h).
 #ifndef hfpd_damage_permeability_coupling_h
 #define hfpd_damage_permeability_coupling_h
 
@@ -13,6 +15,7 @@
 #include <hfpd/coupling/permeability_law.h>
 #include <hfpd/parameters.h>
 
+#include <algorithm>
 #include <memory>
 #include <vector>
 
@@ -31,6 +34,7 @@ namespace hfpd
   struct ElementProperties
   {
     double damage       = 0;
+    double aperture     = 0; // [m]
     Zone   zone         = Zone::reservoir;
     double chi_f        = 0; // fracture indicator; chi_r = 1 - chi_f
     double permeability = 0; // [m^2]
@@ -67,11 +71,20 @@ namespace hfpd
     properties(const double phi, const double aperture, const double h) const;
 
     /// Recompute every locally owned cell's properties from the ghosted Q1
-    /// node-damage field (zero damage everywhere if @p node_damage is null).
-    /// Returns whether anything changed.
+    /// node-damage field (zero damage everywhere if @p node_damage is null)
+    /// and, with 'Aperture model = from bonds', the ghosted node apertures
+    /// @p node_aperture. Returns whether anything changed.
     bool
     update(const DoFHandler<dim>               &node_dofs,
-           const TrilinosWrappers::MPI::Vector *node_damage);
+           const TrilinosWrappers::MPI::Vector *node_damage,
+           const TrilinosWrappers::MPI::Vector *node_aperture = nullptr);
+
+    /// Whether the aperture comes from the broken bonds (Algorithm 1).
+    bool
+    aperture_from_bonds() const
+    {
+      return from_bonds;
+    }
 
     /// Indexed by active_cell_index(); valid on locally owned cells.
     const ElementProperties &
@@ -86,23 +99,38 @@ namespace hfpd
       return reservoir_properties;
     }
 
+    /// k_f of a fracture element of width h with aperture a. A crack never
+    /// makes rock less permeable: k_f >= k_r, so that a closed crack
+    /// (a = 0) does not seal its element.
     double
-    fracture_permeability(const double h) const
+    fracture_permeability(const double a, const double h) const
     {
-      return law->permeability(aperture, h);
+      return std::max(law->permeability(a, h),
+                      reservoir_properties.permeability);
     }
 
+    /// s_f = f/K_w + (1 - f) s_r, f the law's fluid fraction of the element.
     double
-    fracture_storage() const
+    fracture_storage(const double a, const double h) const
     {
-      return fracture_properties_storage;
+      const double f = law->fluid_fraction(a, h);
+      return f * fluid_storage + (1. - f) * reservoir_properties.storage;
+    }
+
+    /// The given aperture ('Aperture a'); with 'from bonds', the smallest
+    /// aperture an element is given (a closed crack's hydraulic aperture).
+    double
+    given_aperture() const
+    {
+      return aperture;
     }
 
   private:
     double                           c1, c2;
     double                           aperture;
+    bool                             from_bonds;
     ZoneProperties                   reservoir_properties;
-    double                           fracture_properties_storage;
+    double                           fluid_storage; // 1/K_w
     std::unique_ptr<PermeabilityLaw> law;
     std::vector<ElementProperties>   cells;
   };

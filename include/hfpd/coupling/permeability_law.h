@@ -18,6 +18,11 @@ namespace hfpd
     virtual double
     permeability(const double aperture, const double element_width) const = 0;
 
+    /// The share of the element's volume that is crack fluid, which sets the
+    /// fracture storage: s_f = f/K_w + (1 - f) s_r.
+    virtual double
+    fluid_fraction(const double aperture, const double element_width) const = 0;
+
     /// The laws by their .prm names: 'cubic law' and
     /// 'cubic law per element width'.
     static std::unique_ptr<PermeabilityLaw>

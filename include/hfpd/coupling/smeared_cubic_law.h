@@ -4,6 +4,8 @@
 
 #include <hfpd/coupling/permeability_law.h>
 
+#include <algorithm>
+
 namespace hfpd
 {
   /// A crack of aperture a smeared over an element of width h: k_f h equals
@@ -16,6 +18,14 @@ namespace hfpd
                  const double element_width) const override
     {
       return aperture * aperture * aperture / (12. * element_width);
+    }
+
+    /// A crack of aperture a fills a/h of the element.
+    double
+    fluid_fraction(const double aperture,
+                   const double element_width) const override
+    {
+      return std::min(1., aperture / element_width);
     }
   };
 } // namespace hfpd

@@ -63,11 +63,46 @@ namespace hfpd
     /// properties of @p coupling. The matrix and its preconditioner are
     /// rebuilt only if @p properties_changed or dt changed. Throws
     /// NumericalError if the solver fails or the solution is not finite.
+    ///
+    /// @p skeleton_change (owned entries, or null): the volume the skeleton
+    /// took up over the step at each DoF, moved to the right-hand side,
+    /// (S + theta dt H) p^{n+1} = ... - skeleton_change. The staggered
+    /// scheme passes the lagged Q^T (u^n - u^{n-1}) (paper Eq. 3.4.5 in
+    /// this sign convention); it enters the balance too.
     StepReport
     advance(const double                           time,
             const double                           dt,
             const DamagePermeabilityCoupling<dim> &coupling,
-            const bool                             properties_changed);
+            const bool                             properties_changed,
+            const TrilinosWrappers::MPI::Vector   *skeleton_change = nullptr,
+            const TrilinosWrappers::MPI::Vector   *fixed_stress_iterate = nullptr);
+
+    /// The fixed-stress split (Kim, Tchelepi and Juanes 2011): each
+    /// element's storage in the matrix gets beta = alpha^2 @p compliance
+    /// (alpha the element's volumetric Biot coefficient, zero in the
+    /// fracture zone; compliance 1/K_dr), and the right-hand side
+    /// beta M p^k, p^k the @p fixed_stress_iterate of advance() (p^n if
+    /// none). At a converged iteration (p^{k+1} = p^k) the beta terms
+    /// cancel; the balance leaves them out, so that an unconverged
+    /// iteration shows up as a balance error. 0 switches the split off.
+    void
+    set_fixed_stress_compliance(const double compliance);
+
+    /// Repeat the last step: the next advance() starts again from the
+    /// pressure the last one started from.
+    void
+    restart_step()
+    {
+      solution = old_solution;
+    }
+
+    /// Replace the pressure of the last step (a relaxed iterate of a
+    /// coupling iteration; owned entries, the ghosts are filled here).
+    void
+    set_pressure(const TrilinosWrappers::MPI::Vector &p)
+    {
+      solution = p;
+    }
 
     /// The coupled schemes' access to a step, in three parts: assemble the
     /// step from @p time to @p time + @p dt, (S + theta dt H) p^{n+1} = rhs,
@@ -165,6 +200,9 @@ namespace hfpd
              const double                           dt,
              const DamagePermeabilityCoupling<dim> &coupling,
              const bool                             with_matrix);
+    /// The fixed-stress storage beta of an element (0 without the split).
+    double
+    fixed_stress_storage(const ElementProperties &element) const;
     unsigned int
     solve();
     StepReport
@@ -209,6 +247,9 @@ namespace hfpd
     bool                                               crack_nodes_changed = false;
     double                                             matrix_dt    = -1;
     double                                             matrix_scale = 1;
+    double fixed_stress_compliance = 0;
+    /// Ghosted p^k of the fixed-stress iteration during advance(), or null.
+    const TrilinosWrappers::MPI::Vector *fixed_stress_iterate = nullptr;
     TimerOutput                                       *timer        = nullptr;
 
     FullMatrix<double>  mass, stiffness;    // unit-coefficient element matrices

@@ -125,6 +125,12 @@ namespace hfpd
     double
     residual(const std::vector<double> &u_trial, std::vector<double> &r) const;
 
+    /// @p du = displacement() - @p u_old at the owned nodes, as a vector on
+    /// the interleaved displacement DoFs dim g + d (g the node's index).
+    void
+    displacement_change(const std::vector<double>     &u_old,
+                        TrilinosWrappers::MPI::Vector &du) const;
+
     /// Frozen components (prescribed, or on a detached node), dim per local
     /// node.
     const std::vector<bool> &

@@ -1,0 +1,46 @@
+// hfpd: what a fluid-driven run did, in a few printed lines: the peak
+// injection pressure, the breakdown (the first bonds that break), the
+// growth of the crack and its symmetry, the worst fluid-balance error and
+// the coupling iterations. Rank 0 prints; every rank records the same.
+#ifndef hfpd_fluid_driven_history_h
+#define hfpd_fluid_driven_history_h
+
+#include <deal.II/base/conditional_ostream.h>
+
+#include <vector>
+
+namespace hfpd
+{
+  using namespace dealii;
+
+  class FluidDrivenHistory
+  {
+  public:
+    /// @p x0 the injection point's x, @p dx the grid spacing.
+    FluidDrivenHistory(const double x0, const double dx);
+
+    struct Row
+    {
+      double       time, injection_pressure, mouth_opening, crack_length;
+      double       x_min, x_max;
+      unsigned int bonds_broken, coupling_iterations;
+      double       balance_error;
+    };
+
+    void
+    record(const Row &row, const bool sample_time);
+
+    void
+    print(ConditionalOStream &out) const;
+
+  private:
+    double           x0, dx;
+    std::vector<Row> samples; // at the sample times
+    Row              first{}, last{}, peak{}, breakdown{};
+    bool             broken   = false;
+    unsigned int     n_steps  = 0, max_iterations = 0, total_iterations = 0;
+    double           worst_balance = 0;
+  };
+} // namespace hfpd
+
+#endif

@@ -1,0 +1,91 @@
+// hfpd: one step of the staggered scheme for fluid-driven fracture (paper
+// Sect. 3.4.3 and its flow chart, Fig. 3):
+//
+//   1. the pressure, implicitly, with the skeleton's volume change of the
+//      previous step on the right-hand side (Eq. 3.4.5 in hfpd's sign
+//      convention, S dp/dt + Q^T du/dt + H p = f):
+//        (S + theta dt H) p^{n+1} = (S - (1 - theta) dt H) p^n
+//                                   + dt f^{n+theta} - Q^T (u^n - u^{n-1});
+//   2. the quasi-static PD solid under the new pore pressure (the PD pore
+//      force of Eq. 1.17 on all bonds), breaking bonds until none breaks.
+//
+// 'Fluid driven/Coupling scheme = staggered' is exactly this, once per
+// step. It amplifies a pressure error by about -tau = -alpha^2/(S K_dr)
+// per step where diffusion is slow, so it diverges for tau > 1 (the
+// paper's Ex. 5 rock has tau = 3.6). 'fixed stress' (the default) iterates
+// steps 1 and 2 within the step, with u^k for u^n and the fixed-stress
+// storage beta = alpha^2/K_dr in the flow matrix (DarcyFlow), until the
+// pressure stops changing: the converged step is the implicit coupled
+// step, and the iteration contracts for any tau (Mikelic and Wheeler
+// 2013). 'stabilised staggered' keeps the paper's single pass and adds
+// beta (dp^{n+1} - dp^n) to the flow row: an error then decays by
+// (beta - b)/(S + beta) per step, b in [alpha^2/(lambda + 2 mu), beta]
+// the skeleton's true response, and the beta terms telescope, so the
+// fluid balance stays exact over the run up to beta dp^N. K_dr is the drained bulk modulus of plane strain (lambda + mu),
+// or of 3D (lambda + 2 mu/3). doc/theory.md section 8.
+//
+// Step 3 of the chart (damage, zones, aperture and permeability for the
+// next step) belongs to the scene driver, which owns those fields. Q is
+// reassembled whenever the element properties changed (alpha is zero in
+// the fracture zone, paper after Eq. 3.1.9).
+#ifndef hfpd_staggered_hydraulic_fracture_h
+#define hfpd_staggered_hydraulic_fracture_h
+
+#include <deal.II/lac/trilinos_vector.h>
+
+#include <hfpd/flow/biot_coupling_matrix.h>
+#include <hfpd/flow/darcy_flow.h>
+#include <hfpd/peridynamics/quasi_static_solver.h>
+
+#include <vector>
+
+namespace hfpd
+{
+  using namespace dealii;
+
+  template <int dim>
+  class StaggeredHydraulicFracture
+  {
+  public:
+    StaggeredHydraulicFracture(DarcyFlow<dim>         &flow,
+                               QuasiStaticSolver<dim> &solid,
+                               const Parameters       &prm);
+
+    struct Report
+    {
+      typename DarcyFlow<dim>::StepReport     flow;
+      typename QuasiStaticSolver<dim>::Report solid; // summed over iterations
+      unsigned int                            coupling_iterations = 0;
+      double                                  pressure_change     = 0;
+    };
+
+    /// Steps 1 and 2 from @p time to @p time + @p dt. Throws NumericalError
+    /// (from either solver, or a fixed-stress iteration that does not
+    /// converge) naming @p step.
+    Report
+    advance(const double                           time,
+            const double                           dt,
+            const DamagePermeabilityCoupling<dim> &coupling,
+            const bool                             properties_changed,
+            const unsigned int                     step);
+
+    /// alpha^2/K_dr per unit alpha^2: the fixed-stress compliance 1/K_dr.
+    static double
+    drained_compliance(const Parameters &prm);
+
+  private:
+    void
+    solve_solid(const double time, const unsigned int step, Report &report);
+
+    DarcyFlow<dim>             &flow;
+    QuasiStaticSolver<dim>     &solid;
+    const Parameters           &prm;
+    BiotCouplingMatrix<dim>     biot;
+    bool                        biot_assembled = false;
+    std::vector<double>         u_previous; // u^{n-1}, dim per local node
+    TrilinosWrappers::MPI::Vector p_previous; // p^{n-1} (ghosted)
+    TrilinosWrappers::MPI::Vector du, volume;
+  };
+} // namespace hfpd
+
+#endif

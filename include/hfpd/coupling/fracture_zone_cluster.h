@@ -1,0 +1,47 @@
+// hfpd: the crack that grew from an injection point, measured on the
+// fracture zone: the fracture-zone cells connected to the point (through
+// faces and corners, so that an inclined or branching crack stays one
+// piece), gathered over all ranks.
+//
+// The fracture zone of a crack is one element row wide (c1 = 0.2,
+// c2 = 0.35; physics.md section 2), so the cluster's cell count times dx
+// is the length of all its branches together; its bounding box gives the
+// tips of the branches that run along the axes (the two wings of a
+// straight crack: x_min and x_max). Natural cracks the injected crack has
+// reached belong to the cluster; those it has not reached do not.
+#ifndef hfpd_fracture_zone_cluster_h
+#define hfpd_fracture_zone_cluster_h
+
+#include <deal.II/base/point.h>
+#include <deal.II/distributed/tria.h>
+
+#include <hfpd/coupling/damage_permeability_coupling.h>
+
+#include <array>
+
+namespace hfpd
+{
+  using namespace dealii;
+
+  template <int dim>
+  struct FractureZoneCluster
+  {
+    unsigned int n_cells = 0;
+    double       length  = 0; // n_cells dx [m]
+    /// Bounding box over the cluster's cells (their outer faces) [m].
+    Point<dim> lower, upper;
+
+    /// The cluster of @p coupling's fracture-zone cells that contains the
+    /// cell of @p seed (or, if that cell is not fracture, the nearest
+    /// fracture cell within 2 dx). Empty (n_cells = 0, box at the seed) if
+    /// there is none. A uniform grid of spacing @p dx from @p lower_left.
+    static FractureZoneCluster
+    around(const Point<dim>                                &seed,
+           const parallel::distributed::Triangulation<dim> &tria,
+           const DamagePermeabilityCoupling<dim>           &coupling,
+           const Point<dim>                                &lower_left,
+           const double                                     dx);
+  };
+} // namespace hfpd
+
+#endif

@@ -1,0 +1,181 @@
+#include <hfpd/coupled/staggered_hydraulic_fracture.h>
+#include <hfpd/errors.h>
+
+#include <algorithm>
+#include <sstream>
+
+namespace hfpd
+{
+  template <int dim>
+  StaggeredHydraulicFracture<dim>::StaggeredHydraulicFracture(
+    DarcyFlow<dim>         &flow,
+    QuasiStaticSolver<dim> &solid,
+    const Parameters       &prm)
+    : flow(flow)
+    , solid(solid)
+    , prm(prm)
+    , biot(flow.dof_handler())
+    // The skeleton starts at rest: u^0 = u^{-1}.
+    , u_previous(solid.displacement())
+  {
+    if (prm.fluid_driven.coupling_scheme != "staggered")
+      flow.set_fixed_stress_compliance(drained_compliance(prm));
+  }
+
+  template <int dim>
+  double
+  StaggeredHydraulicFracture<dim>::drained_compliance(const Parameters &prm)
+  {
+    const double E = prm.material.youngs_modulus, nu = prm.material.poissons_ratio;
+    const double lambda = E * nu / ((1 + nu) * (1 - 2 * nu));
+    const double mu     = E / (2 * (1 + nu));
+    return 1. / (lambda + 2. * mu / dim);
+  }
+
+  template <int dim>
+  void
+  StaggeredHydraulicFracture<dim>::solve_solid(const double       time,
+                                               const unsigned int step,
+                                               Report            &report)
+  {
+    solid.set_pore_pressure(flow.pressure(), prm.material.biot_coefficient);
+    const auto r = solid.solve(step, time);
+    report.solid.solves += r.solves;
+    report.solid.iterations += r.iterations;
+    report.solid.linear_iterations += r.linear_iterations;
+    report.solid.bonds_broken += r.bonds_broken;
+    report.solid.frozen_nodes   = r.frozen_nodes;
+    report.solid.cascade_capped = report.solid.cascade_capped || r.cascade_capped;
+    report.solid.residual       = r.residual;
+  }
+
+  template <int dim>
+  typename StaggeredHydraulicFracture<dim>::Report
+  StaggeredHydraulicFracture<dim>::advance(
+    const double                           time,
+    const double                           dt,
+    const DamagePermeabilityCoupling<dim> &coupling,
+    const bool                             properties_changed,
+    const unsigned int                     step)
+  {
+    const MPI_Comm comm = solid.peridynamic_solid().communicator();
+    if (!biot_assembled || properties_changed)
+      {
+        biot.assemble(coupling);
+        biot_assembled = true;
+        du.reinit(biot.displacement_dofs(), comm);
+        volume.reinit(flow.dof_handler().locally_owned_dofs(), comm);
+      }
+    Report report;
+    try
+      {
+        const std::string &scheme = prm.fluid_driven.coupling_scheme;
+        if (scheme == "staggered" || scheme == "stabilised staggered")
+          {
+            // Step 1 with the lagged volume change Q^T (u^n - u^{n-1}),
+            // then step 2. Stabilised: beta M p^k with the extrapolated
+            // p^k = 2 p^n - p^{n-1}, that is + beta (dp^{n+1} - dp^n) on the
+            // left-hand side.
+            solid.displacement_change(u_previous, du);
+            biot.volume_change(du, volume);
+            if (scheme == "staggered")
+              report.flow =
+                flow.advance(time, dt, coupling, properties_changed, &volume);
+            else
+              {
+                if (p_previous.size() == 0)
+                  p_previous = flow.pressure();
+                TrilinosWrappers::MPI::Vector extrapolated(flow.pressure());
+                extrapolated.sadd(2., -1., p_previous);
+                p_previous = flow.pressure();
+                report.flow = flow.advance(
+                  time, dt, coupling, properties_changed, &volume, &extrapolated);
+              }
+            u_previous = solid.displacement();
+            solve_solid(time + dt, step, report);
+            report.coupling_iterations = 1;
+            return report;
+          }
+
+        // Fixed stress: iterate with Q^T (u^k - u^n) and p^k. Aitken's
+        // dynamic relaxation (Irons and Tuck 1969; Kuettler and Wall 2008)
+        // p^{k+1} = p^k + omega_k (p~ - p^k) accelerates the contraction;
+        // it changes the iterates, not the converged step.
+        const std::vector<double>     u_n = solid.displacement();
+        TrilinosWrappers::MPI::Vector p_n(flow.pressure()), p_k(p_n);
+        const IndexSet &owned_p = flow.dof_handler().locally_owned_dofs();
+        TrilinosWrappers::MPI::Vector r(owned_p, comm), r_old(owned_p, comm),
+          relaxed(owned_p, comm);
+        double omega = 1;
+        for (unsigned int k = 0;; ++k)
+          {
+            if (k > 0)
+              flow.restart_step();
+            solid.displacement_change(u_n, du);
+            biot.volume_change(du, volume);
+            report.flow = flow.advance(
+              time, dt, coupling, properties_changed && k == 0, &volume, &p_k);
+            // The pressure change of this iteration against that of the step.
+            double change = 0, step_change = 0;
+            const auto &p_new = flow.pressure();
+            for (const auto i : flow.dof_handler().locally_owned_dofs())
+              {
+                change      = std::max(change, std::abs(p_new[i] - p_k[i]));
+                step_change = std::max(step_change, std::abs(p_new[i] - p_n[i]));
+              }
+            change      = Utilities::MPI::max(change, comm);
+            step_change = Utilities::MPI::max(step_change, comm);
+            for (const auto i : owned_p)
+              r[i] = p_new[i] - p_k[i];
+            r.compress(VectorOperation::insert);
+            if (k > 0)
+              {
+                r_old.sadd(-1., 1., r); // r - r_old
+                const double d2 = r_old.norm_sqr();
+                if (d2 > 0)
+                  omega = std::clamp(-omega * ((r_old * r) - d2) / d2,
+                                     0.05,
+                                     20.);
+              }
+            r_old = r;
+            for (const auto i : owned_p)
+              relaxed[i] = p_k[i] + omega * r[i];
+            relaxed.compress(VectorOperation::insert);
+            p_k = relaxed;
+            flow.set_pressure(p_k);
+            solve_solid(time + dt, step, report);
+            report.coupling_iterations = k + 1;
+            report.pressure_change     = step_change > 0 ? change / step_change : 0;
+            if (change <= prm.fluid_driven.tolerance * step_change)
+              break;
+            if (k + 1 >= prm.fluid_driven.max_iterations)
+              {
+                std::ostringstream s;
+                s << "the fixed-stress iteration did not converge at t = "
+                  << time + dt << " s: after " << k + 1
+                  << " iterations max |p^{k+1} - p^k| = " << change
+                  << " Pa, " << report.pressure_change
+                  << " of the step's change (tolerance "
+                  << prm.fluid_driven.tolerance
+                  << "); raise 'Fluid driven/Maximum coupling iterations' "
+                     "or shorten 'Time/Time step'";
+                throw NumericalError(s.str());
+              }
+          }
+        // The balance with the skeleton's change of the whole step.
+        solid.displacement_change(u_n, du);
+        biot.volume_change(du, volume);
+        report.flow.skeleton_change = volume.mean_value() * volume.size();
+      }
+    catch (const NumericalError &e)
+      {
+        std::ostringstream s;
+        s << "step " << step << ": " << e.what();
+        throw NumericalError(s.str());
+      }
+    return report;
+  }
+
+  template class StaggeredHydraulicFracture<2>;
+  template class StaggeredHydraulicFracture<3>;
+} // namespace hfpd
