@@ -436,6 +436,15 @@ namespace hfpd
                       Integer(1),
                       "ADR iterations per solve before the run stops with "
                       "an error.");
+    prm.declare_entry(
+      "Detach damage",
+      "0.7",
+      Double(0, 1),
+      "A node whose damage (the broken share of its weighted family, Eq. "
+      "1.13.4) reaches this value is frozen like a detached node: with so "
+      "few bonds left its linearised OSB stiffness is not positive, and the "
+      "Newton tangent turns singular (doc/theory.md section 8). 1: only "
+      "nodes cut off from every support are frozen.");
     prm.declare_entry("Maximum cascade rounds",
                       "500",
                       Integer(1),
@@ -462,6 +471,7 @@ namespace hfpd
     max_newton_iterations = prm.get_integer("Maximum Newton iterations");
     max_adr_iterations    = prm.get_integer("Maximum ADR iterations");
     max_cascade_rounds    = prm.get_integer("Maximum cascade rounds");
+    detach_damage         = prm.get_double("Detach damage");
     max_cg_iterations     = prm.get_integer("Maximum CG iterations");
     prm.leave_subsection();
   }

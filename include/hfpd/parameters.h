@@ -138,6 +138,7 @@ namespace hfpd
     unsigned int max_newton_iterations;
     unsigned int max_adr_iterations;
     unsigned int max_cascade_rounds;
+    double       detach_damage;
     unsigned int max_cg_iterations;
     static void
     declare(ParameterHandler &prm);

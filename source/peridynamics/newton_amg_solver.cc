@@ -286,6 +286,15 @@ namespace hfpd
           }
         catch (const std::exception &)
           {
+            if (!std::isfinite(control.last_value()))
+              throw NumericalError(
+                "solid (Newton), step " + std::to_string(step) + ", t = " +
+                std::to_string(t) +
+                ": the CG residual is not finite. Either the loads hold a "
+                "NaN or an overflow (a diverging coupled solution), or the "
+                "tangent is singular or indefinite after bonds broke (a "
+                "piece held through a mechanism, which the check for "
+                "detached fragments does not detect).");
             throw NumericalError(
               "solid (Newton), step " + std::to_string(step) + ", t = " +
               std::to_string(t) + ": CG did not reach |r| <= " +

@@ -163,14 +163,33 @@ namespace hfpd
       }
     while (n_anchored != previous);
 
+    // Nearly detached nodes: with most of its family broken, a node's
+    // linearised OSB stiffness is no longer positive (for nu < 1/4 the
+    // dilatation term has a negative coefficient, which whole families
+    // outweigh and a few bonds do not), and the tangent turns singular at
+    // the corner where a crack meets a natural crack. Such a node is frozen
+    // like a detached one.
+    std::vector<double> weak(n_local, 0.);
+    for (std::size_t i = 0; i < n_owned; ++i)
+      {
+        double all = 0, intact = 0;
+        for (auto k = bonds.offsets[i]; k < bonds.offsets[i + 1]; ++k)
+          {
+            all += bonds.weighted_volume[k];
+            intact += bonds.broken[k] ? 0. : bonds.weighted_volume[k];
+          }
+        weak[i] = (all > 0 && 1. - intact / all >= prm.solid.detach_damage) ? 1 : 0;
+      }
+    solid.halo_exchange().update(weak, 1);
+
     is_frozen.assign(dim * n_local, false);
     std::size_t n_detached = 0;
     for (std::size_t i = 0; i < n_local; ++i)
       {
+        const bool held = anchored[i] > 0 && weak[i] == 0;
         for (unsigned int d = 0; d < dim; ++d)
-          is_frozen[dim * i + d] =
-            bcs.constrained[dim * i + d] || anchored[i] == 0;
-        n_detached += (i < n_owned && anchored[i] == 0);
+          is_frozen[dim * i + d] = bcs.constrained[dim * i + d] || !held;
+        n_detached += (i < n_owned && !held);
       }
     n_frozen_nodes = Utilities::MPI::sum<types::global_dof_index>(
       n_detached, solid.communicator());
