@@ -90,6 +90,9 @@ namespace hfpd
     if (prm.scene.kind == "consolidation")
       consolidation = std::make_unique<MonolithicConsolidation<dim>>(
         flow, *quasi_static, prm);
+    if (prm.scene.kind == "pressure driven" && prm.pressure_driven.two_way)
+      staggered = std::make_unique<StaggeredHydraulicFracture<dim>>(
+        flow, *quasi_static, prm);
     if (prm.scene.kind == "fluid driven")
       {
         staggered = std::make_unique<StaggeredHydraulicFracture<dim>>(
@@ -645,9 +648,10 @@ namespace hfpd
   // (the fluid seeps into the rock), then the quasi-static solid under the
   // nodal pore pressure, breaking bonds until none breaks, then damage,
   // zones and properties for the next step. As the crack grows its new
-  // fracture-zone nodes receive p_c too. The coupling is one-way: the
-  // skeleton's strain rate does not enter the flow here (that is the
-  // fluid-driven scene).
+  // fracture-zone nodes receive p_c too. The coupling is one-way (the
+  // paper's Sect. 4.3): the skeleton's strain rate does not enter the flow,
+  // unless 'Pressure driven/Two-way coupling = true', which runs the step
+  // through StaggeredHydraulicFracture as the fluid-driven scene does.
   //
   // "The crack" is the fracture zone plus the cells the initial cracks run
   // through: at a notch's ends the nodes have only about half the damage of
@@ -734,14 +738,28 @@ namespace hfpd
         typename QuasiStaticSolver<dim>::Report solid_report;
         try
           {
-            {
-              TimerOutput::Scope t(timer, "flow step (assembly and solve)");
-              report = flow.advance(time, dt, coupling, properties_changed);
-            }
-            TimerOutput::Scope t(timer, "solid (equilibrium and breaking)");
-            quasi_static->set_pore_pressure(flow.pressure(),
-                                            prm.material.biot_coefficient);
-            solid_report = quasi_static->solve(step + 1, time + dt);
+            if (staggered)
+              {
+                // Two-way: the flow also sees the skeleton's volume change.
+                TimerOutput::Scope t(timer, "staggered step (flow and solid)");
+                const auto both = staggered->advance(
+                  time, dt, coupling, properties_changed, step + 1);
+                report       = both.flow;
+                solid_report = both.solid;
+              }
+            else
+              {
+                {
+                  TimerOutput::Scope t(timer,
+                                       "flow step (assembly and solve)");
+                  report =
+                    flow.advance(time, dt, coupling, properties_changed);
+                }
+                TimerOutput::Scope t(timer, "solid (equilibrium and breaking)");
+                quasi_static->set_pore_pressure(
+                  flow.pressure(), prm.material.biot_coefficient);
+                solid_report = quasi_static->solve(step + 1, time + dt);
+              }
           }
         catch (const NumericalError &e)
           {

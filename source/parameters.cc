@@ -486,6 +486,14 @@ namespace hfpd
                       "Pore pressure prescribed on the nodes of the "
                       "fracture-zone elements, a function of t [Pa] "
                       "(paper Sect. 4.3: 60.5e6*t/2200).");
+    prm.declare_entry("Two-way coupling",
+                      "false",
+                      Bool(),
+                      "false: the paper's Sect. 4.3, the flow does not see "
+                      "the skeleton. true: the flow also sees the "
+                      "skeleton's volume change, Q^T du, coupled as 'Fluid "
+                      "driven/Coupling scheme' says (doc/verification.md, "
+                      "Ex. 3 two-way).");
     prm.leave_subsection();
   }
 
@@ -494,6 +502,7 @@ namespace hfpd
   {
     prm.enter_subsection("Pressure driven");
     crack_pressure = prm.get("Crack pressure");
+    two_way        = prm.get_bool("Two-way coupling");
     prm.leave_subsection();
   }
 

@@ -150,6 +150,7 @@ namespace hfpd
   struct PressureDrivenParameters
   {
     std::string crack_pressure; // function of t
+    bool        two_way;
     static void
     declare(ParameterHandler &prm);
     void
