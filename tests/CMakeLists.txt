@@ -1,6 +1,19 @@
 # deal.II-style numbered tests: NAME.cc or NAME.prm with NAME.output
 # (NAME.mpirun=2.output runs on two ranks). See doc/testing.md.
 include_directories(${CMAKE_CURRENT_SOURCE_DIR})
+
+# A test NAME and its NAME.mpirun=2 variant build the same executable; run
+# in parallel (ctest -j), both would compile it at once and one link could
+# read a half-written object file. A resource lock per NAME keeps them
+# apart; different tests still run in parallel.
+function(hfpd_lock_test_variants)
+  get_property(_tests DIRECTORY PROPERTY TESTS)
+  foreach(_test ${_tests})
+    string(REGEX REPLACE "\\.mpirun=[0-9]+" "" _base "${_test}")
+    string(REGEX REPLACE "\\.(release|debug)$" "" _base "${_base}")
+    set_tests_properties(${_test} PROPERTIES RESOURCE_LOCK "hfpd_${_base}")
+  endforeach()
+endfunction()
 foreach(_category pd coupling coupled flow parameters scenes)
   add_subdirectory(${_category})
 endforeach()
