@@ -546,6 +546,16 @@ namespace hfpd
     pcout.get_stream().unsetf(std::ios_base::floatfield);
   }
 
+  template <int dim>
+  bool
+  HydraulicFractureProblem<dim>::is_sample_time(const double time) const
+  {
+    const double tiny = 1e-9 * prm.time.time_step;
+    return std::any_of(prm.output.sample_times.begin(),
+                       prm.output.sample_times.end(),
+                       [&](const double t) { return std::abs(t - time) <= tiny; });
+  }
+
   // @sect4{Time steps that land on every stop}
   template <int dim>
   std::vector<double>
@@ -807,10 +817,7 @@ namespace hfpd
               sneddon->record_propagation(time, p_crack(time), verification);
           }
         const bool last         = time >= end - tiny;
-        const bool sample       = std::any_of(
-          prm.output.sample_times.begin(),
-          prm.output.sample_times.end(),
-          [&](const double t) { return std::abs(t - time) <= tiny; });
+        const bool sample       = is_sample_time(time);
         // Every step that breaks bonds is written: the growth happens in few.
         if (step % prm.output.interval == 0 || last || sample ||
             solid_report.bonds_broken > 0)
@@ -991,10 +998,7 @@ namespace hfpd
         record_step(step, time, dt, report.flow, columns);
         record_samples(time);
         const bool last   = time >= end - tiny;
-        const bool sample = std::any_of(
-          prm.output.sample_times.begin(),
-          prm.output.sample_times.end(),
-          [&](const double t) { return std::abs(t - time) <= tiny; });
+        const bool sample = is_sample_time(time);
         fluid_driven_history->record({time,
                                       columns[0],
                                       columns[1],

@@ -82,6 +82,9 @@ namespace hfpd
     /// verification times, the refinement time.
     std::vector<double>
     stop_times() const;
+    /// Whether @p time is one of 'Output/Sample times'.
+    bool
+    is_sample_time(const double time) const;
     /// Prescribe the crack pressure on the DoFs of the fracture-zone cells.
     void
     update_crack_nodes();
