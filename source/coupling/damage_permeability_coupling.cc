@@ -103,10 +103,10 @@ namespace hfpd
     for (const auto &cell : node_dofs.active_cell_iterators())
       if (!cell->is_artificial())
         {
+          cell->get_dof_indices(dofs);
           double phi = 0;
           if (node_damage)
             {
-              cell->get_dof_indices(dofs);
               for (const auto dof : dofs)
                 phi += (*node_damage)[dof];
               phi /= dofs.size();
@@ -115,7 +115,6 @@ namespace hfpd
           double a = aperture;
           if (from_bonds && node_aperture)
             {
-              cell->get_dof_indices(dofs);
               double sum = 0;
               for (const auto dof : dofs)
                 sum += (*node_aperture)[dof];

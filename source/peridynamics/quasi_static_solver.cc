@@ -169,17 +169,10 @@ namespace hfpd
     // outweigh and a few bonds do not), and the tangent turns singular at
     // the corner where a crack meets a natural crack. Such a node is frozen
     // like a detached one.
+    solid.update_damage();
     std::vector<double> weak(n_local, 0.);
     for (std::size_t i = 0; i < n_owned; ++i)
-      {
-        double all = 0, intact = 0;
-        for (auto k = bonds.offsets[i]; k < bonds.offsets[i + 1]; ++k)
-          {
-            all += bonds.weighted_volume[k];
-            intact += bonds.broken[k] ? 0. : bonds.weighted_volume[k];
-          }
-        weak[i] = (all > 0 && 1. - intact / all >= prm.solid.detach_damage) ? 1 : 0;
-      }
+      weak[i] = solid.damage[i] >= prm.solid.detach_damage ? 1 : 0;
     solid.halo_exchange().update(weak, 1);
 
     is_frozen.assign(dim * n_local, false);
@@ -296,8 +289,7 @@ namespace hfpd
             break;
           }
       }
-    if (total.bonds_broken > 0)
-      solid.update_damage();
+    // update_frozen() has brought the damage up to date after each round.
     total.frozen_nodes = n_frozen_nodes;
     return total;
   }
