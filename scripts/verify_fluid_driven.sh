@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Paper Ex. 5 (cases 1-3) and Ex. 6 (case 1 at Q = 2e-3, 4e-3, 6e-3) on a
 # coarser grid than the paper's: dx = 0.02 m (delta = 0.06 m, 10,404 nodes)
-# and dt = 10 ms (the paper: 0.01 m, 1 ms), with the fixed-stress coupling
-# at tolerance 1e-3 and the solid's residual tolerance 1e-6; the Ex. 6 runs
+# and dt = 10 ms (the paper: 0.01 m, 1 ms), with the scenes' tolerances
+# (fixed-stress coupling 1e-3, solid residual 1e-6); the Ex. 6 runs
 # end at 1.2 s (doc/examples.md says why: the cost of a coupled step). The scenes
 # are the prm/natural_cracks_case*.prm files with those entries changed by
 # sed. Two runs at a time (one per core); then the figures and the table of
@@ -18,11 +18,9 @@ coarse() { # scene, name, rate
   sed -e 's/-1.005, -1.005/-1.01, -1.01/' -e 's/1.005, 1.005/1.01, 1.01/' \
       -e 's/Grid spacing dx    = 0.01/Grid spacing dx    = 0.02/' \
       -e 's/Time step = 1e-3/Time step = 1e-2/' \
-      -e 's/Residual tolerance = 1e-8/Residual tolerance = 1e-6/' \
       -e "s|set Output directory = .*|set Output directory = $results/$2|" \
       -e "s/set Rates  = 1e-3/set Rates  = $3/" \
       -e 's/set Output interval = 100/set Output interval = 100000/' "$1"
-  printf 'subsection Fluid driven\n  set Coupling tolerance = 1e-3\nend\n'
 }
 coarse prm/natural_cracks_case1.prm case1 1e-3 > "$results/case1.prm"
 coarse prm/natural_cracks_case2.prm case2 1e-3 > "$results/case2.prm"

@@ -1059,7 +1059,9 @@ namespace hfpd
     if (column)
       column->print_summary(pcout);
     if (fluid_driven_history)
-      fluid_driven_history->print(pcout);
+      // The iteration counts depend on the partition (the inexact solves'
+      // paths); quiet runs, the tests, print the results only.
+      fluid_driven_history->print(pcout, !is_quiet());
     if (prm.output.timing)
       {
         timer.print_wall_time_statistics(comm);

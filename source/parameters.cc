@@ -534,8 +534,29 @@ namespace hfpd
     prm.declare_entry("Maximum coupling iterations",
                       "50",
                       Integer(1),
-                      "'fixed stress': iterations per step before the run "
-                      "stops with an error.");
+                      "'fixed stress': iterations per step (per round of "
+                      "bond breaking with an inner solid reduction) before "
+                      "the run stops with an error.");
+    prm.declare_entry(
+      "Inner solid reduction",
+      "0.3",
+      Double(0, 0.9),
+      "'fixed stress': 0 solves the solid to 'Solid/Residual tolerance' in "
+      "every coupling iteration. A value r in (0, 0.9] makes each inner "
+      "solid solve one Newton step whose CG only cuts the solid residual "
+      "by r (newton amg; adr always solves fully), so that the solid "
+      "converges together with the pressure. Either way bonds break once "
+      "the pressure and the solid have both converged, and the iteration "
+      "goes on until a converged state breaks no bond (doc/theory.md "
+      "section 8).");
+    prm.declare_entry(
+      "Initial guess",
+      "extrapolated",
+      Selection("previous step|extrapolated"),
+      "'fixed stress': where the iteration starts. 'previous step': p^n "
+      "and u^n. 'extrapolated': 2 p^n - p^{n-1} and 2 u^n - u^{n-1} (not "
+      "on frozen nodes), except on the step after bonds broke, when the "
+      "last change holds a jump.");
     prm.leave_subsection();
   }
 
@@ -546,6 +567,8 @@ namespace hfpd
     coupling_scheme    = prm.get("Coupling scheme");
     tolerance          = prm.get_double("Coupling tolerance");
     max_iterations     = prm.get_integer("Maximum coupling iterations");
+    inner_solid_reduction = prm.get_double("Inner solid reduction");
+    extrapolate           = prm.get("Initial guess") == "extrapolated";
     prm.leave_subsection();
   }
 

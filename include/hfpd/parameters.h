@@ -162,6 +162,8 @@ namespace hfpd
     std::string  coupling_scheme; // staggered | fixed stress
     double       tolerance;
     unsigned int max_iterations;
+    double       inner_solid_reduction; // 0: each inner solve to tolerance
+    bool         extrapolate;           // initial guess 2 x^n - x^{n-1}
 
     static void
     declare(ParameterHandler &prm);

@@ -36,7 +36,8 @@ namespace hfpd
   }
 
   void
-  FluidDrivenHistory::print(ConditionalOStream &out) const
+  FluidDrivenHistory::print(ConditionalOStream &out,
+                              const bool          with_iterations) const
   {
     const auto line = [&](const Row &r) {
       out << "t = " << std::setprecision(4) << r.time
@@ -73,9 +74,11 @@ namespace hfpd
     out << "  symmetry: |(x_min + x_max)/2 - x_inj| = " << std::setprecision(3)
         << asymmetry << " m = " << asymmetry / dx << " dx" << std::endl;
     out << "  worst |fluid balance error| = " << std::setprecision(2)
-        << std::scientific << worst_balance << std::defaultfloat
-        << "; coupling iterations per step: max " << max_iterations
-        << ", mean " << std::setprecision(3)
-        << (n_steps ? double(total_iterations) / n_steps : 0.) << std::endl;
+        << std::scientific << worst_balance << std::defaultfloat;
+    if (with_iterations)
+      out << "; coupling iterations per step: max " << max_iterations
+          << ", mean " << std::setprecision(3)
+          << (n_steps ? double(total_iterations) / n_steps : 0.);
+    out << std::endl;
   }
 } // namespace hfpd

@@ -1,5 +1,6 @@
 #include <hfpd/coupled/staggered_hydraulic_fracture.h>
 #include <hfpd/errors.h>
+#include <hfpd/timer_section.h>
 
 #include <algorithm>
 #include <sstream>
@@ -36,10 +37,13 @@ namespace hfpd
   void
   StaggeredHydraulicFracture<dim>::solve_solid(const double       time,
                                                const unsigned int step,
-                                               Report            &report)
+                                               Report            &report,
+                                               const double       reduction,
+                                               const bool         breaking)
   {
     solid.set_pore_pressure(flow.pressure(), prm.material.biot_coefficient);
-    const auto r = solid.solve(step, time);
+    const auto r = breaking ? solid.solve(step, time) :
+                              solid.solve_without_breaking(step, time, reduction);
     report.solid.solves += r.solves;
     report.solid.iterations += r.iterations;
     report.solid.linear_iterations += r.linear_iterations;
@@ -61,6 +65,7 @@ namespace hfpd
     const MPI_Comm comm = solid.peridynamic_solid().communicator();
     if (!biot_assembled || properties_changed)
       {
+        const auto scope = section(solid.timer, "coupling: Biot matrix");
         biot.assemble(coupling);
         biot_assembled = true;
         du.reinit(biot.displacement_dofs(), comm);
@@ -106,13 +111,22 @@ namespace hfpd
         const IndexSet &owned_p = flow.dof_handler().locally_owned_dofs();
         TrilinosWrappers::MPI::Vector r(owned_p, comm), r_old(owned_p, comm),
           relaxed(owned_p, comm);
-        double omega = 1;
+        if (prm.fluid_driven.extrapolate && p_previous.size() > 0 &&
+            !broke_last_step)
+          extrapolate(u_n, p_n, relaxed, p_k);
+        const double reduction = prm.fluid_driven.inner_solid_reduction;
+        double       omega     = 1;
+        // Each round of bond breaking restarts the relaxation.
+        unsigned int round_start = 0, rounds = 0;
         for (unsigned int k = 0;; ++k)
           {
             if (k > 0)
               flow.restart_step();
-            solid.displacement_change(u_n, du);
-            biot.volume_change(du, volume);
+            {
+              const auto scope = section(solid.timer, "coupling: skeleton volume");
+              solid.displacement_change(u_n, du);
+              biot.volume_change(du, volume);
+            }
             report.flow = flow.advance(
               time, dt, coupling, properties_changed && k == 0, &volume, &p_k);
             // The pressure change of this iteration against that of the step.
@@ -128,7 +142,7 @@ namespace hfpd
             for (const auto i : owned_p)
               r[i] = p_new[i] - p_k[i];
             r.compress(VectorOperation::insert);
-            if (k > 0)
+            if (k > round_start)
               {
                 r_old.sadd(-1., 1., r); // r - r_old
                 const double d2 = r_old.norm_sqr();
@@ -143,25 +157,54 @@ namespace hfpd
             relaxed.compress(VectorOperation::insert);
             p_k = relaxed;
             flow.set_pressure(p_k);
-            solve_solid(time + dt, step, report);
             report.coupling_iterations = k + 1;
             report.pressure_change     = step_change > 0 ? change / step_change : 0;
-            if (change <= prm.fluid_driven.tolerance * step_change)
-              break;
-            if (k + 1 >= prm.fluid_driven.max_iterations)
+            const bool converged =
+              change <= prm.fluid_driven.tolerance * step_change;
+            solve_solid(time + dt, step, report, reduction, false);
+            // Bonds break on a converged coupled state only: breaking on
+            // the iterates made the result depend on the path of the
+            // iteration (3 % in p_inj on tests/scenes/fluid_driven_small.prm
+            // between two initial guesses at tolerance 1e-6).
+            if (converged &&
+                report.solid.residual <= prm.solid.residual_tolerance)
+              {
+                const auto broken = solid.break_bonds();
+                if (broken == 0)
+                  break;
+                report.solid.bonds_broken += broken;
+                report.solid.frozen_nodes = solid.n_frozen();
+                if (++rounds >= prm.solid.max_cascade_rounds)
+                  {
+                    report.solid.cascade_capped = true;
+                    break;
+                  }
+                // Re-solve the solid under the same pressure before the
+                // next flow solve, so that the flow sees the broken state
+                // and the next convergence test means something.
+                solve_solid(time + dt, step, report, reduction, false);
+                round_start = k + 1;
+                omega       = 1;
+              }
+            if (k + 1 - round_start >= prm.fluid_driven.max_iterations)
               {
                 std::ostringstream s;
                 s << "the fixed-stress iteration did not converge at t = "
-                  << time + dt << " s: after " << k + 1
+                  << time + dt << " s: after " << k + 1 - round_start
                   << " iterations max |p^{k+1} - p^k| = " << change
                   << " Pa, " << report.pressure_change
                   << " of the step's change (tolerance "
-                  << prm.fluid_driven.tolerance
+                  << prm.fluid_driven.tolerance << "), solid |r|/|load| = "
+                  << report.solid.residual << " (tolerance "
+                  << prm.solid.residual_tolerance
                   << "); raise 'Fluid driven/Maximum coupling iterations' "
                      "or shorten 'Time/Time step'";
                 throw NumericalError(s.str());
               }
           }
+        u_previous      = u_n;
+        p_previous      = p_n;
+        broke_last_step = report.solid.bonds_broken > 0;
         // The balance with the skeleton's change of the whole step.
         solid.displacement_change(u_n, du);
         biot.volume_change(du, volume);
@@ -174,6 +217,30 @@ namespace hfpd
         throw NumericalError(s.str());
       }
     return report;
+  }
+
+  // The guess 2 x^n - x^{n-1} for p and for u on the DoFs that are not
+  // frozen (a frozen node is held at its u^n; the prescribed values are
+  // reset by the solid's loads anyway).
+  template <int dim>
+  void
+  StaggeredHydraulicFracture<dim>::extrapolate(
+    const std::vector<double>           &u_n,
+    const TrilinosWrappers::MPI::Vector &p_n,
+    TrilinosWrappers::MPI::Vector       &owned_scratch,
+    TrilinosWrappers::MPI::Vector       &p_guess)
+  {
+    for (const auto i : flow.dof_handler().locally_owned_dofs())
+      owned_scratch[i] = 2 * p_n[i] - p_previous[i];
+    owned_scratch.compress(VectorOperation::insert);
+    p_guess = owned_scratch;
+    std::vector<double> &u      = solid.displacement();
+    const auto          &frozen = solid.frozen();
+    const std::size_t    n      = dim * solid.peridynamic_solid().n_owned_nodes();
+    for (std::size_t k = 0; k < n; ++k)
+      if (!frozen[k])
+        u[k] = 2 * u_n[k] - u_previous[k];
+    solid.set_owned(u);
   }
 
   template class StaggeredHydraulicFracture<2>;

@@ -66,26 +66,37 @@ namespace hfpd
         matrix_q.reinit(pattern_q);
         has_pattern = true;
       }
+    std::vector<double> alpha(dofs.get_triangulation().n_active_cells(), 0.);
+    for (const auto &cell : dofs.active_cell_iterators())
+      if (!cell->is_artificial())
+        alpha[cell->active_cell_index()] =
+          biot_coefficient(coupling[cell->active_cell_index()]);
+    if (alpha == assembled_alpha)
+      return;
+    assembled_alpha = alpha;
+    if (unit_matrices.empty())
+      {
+        unit_matrices.resize(alpha.size());
+        for (const auto &cell : dofs.active_cell_iterators())
+          if (!cell->is_artificial())
+            q1_coupling_element_matrix<dim>(
+              cell, unit_matrices[cell->active_cell_index()]);
+      }
     matrix_qt = 0;
-    matrix_q = 0;
-    FullMatrix<double> unit;
+    matrix_q  = 0;
     cells_around_owned_rows([&](const auto &cell) {
-      // Every cell of hfpd's uniform boxes is a translate of every other,
-      // but the matrix is assembled once per set of properties only, so
-      // each cell computes its own.
-      q1_coupling_element_matrix<dim>(cell, unit);
-      const double alpha =
-        biot_coefficient(coupling[cell->active_cell_index()]);
+      const auto        &unit = unit_matrices[cell->active_cell_index()];
+      const double       a    = alpha[cell->active_cell_index()];
       for (unsigned int i = 0; i < n; ++i)
         if (owned.is_element(cell_dofs[i]))
           for (unsigned int k = 0; k < dim * n; ++k)
             {
-              matrix_qt.add(cell_dofs[i], columns[k], alpha * unit(i, k));
+              matrix_qt.add(cell_dofs[i], columns[k], a * unit(i, k));
               // Q's rows of node i hold the entries of its columns in Q^T.
               const unsigned int j = k / dim, d = k % dim;
               matrix_q.add(dim * cell_dofs[i] + d,
                            cell_dofs[j],
-                           alpha * unit(j, dim * i + d));
+                           a * unit(j, dim * i + d));
             }
     });
     matrix_qt.compress(VectorOperation::add);

@@ -392,7 +392,10 @@ namespace hfpd
                                 const bool properties_changed)
   {
     old_solution = solution;
-    make_constraints(time + dt);
+    {
+      const auto scope = section(timer, "flow: constraints");
+      make_constraints(time + dt);
+    }
     const bool with_matrix =
       properties_changed || crack_nodes_changed || dt != matrix_dt;
     crack_nodes_changed = false;

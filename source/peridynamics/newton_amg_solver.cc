@@ -1,6 +1,7 @@
 #include <deal.II/base/parallel.h>
 #include <deal.II/base/thread_local_storage.h>
 
+#include <deal.II/lac/solver_cg.h>
 #include <deal.II/lac/solver_control.h>
 #include <deal.II/lac/trilinos_solver.h>
 #include <deal.II/lac/trilinos_sparsity_pattern.h>
@@ -242,7 +243,8 @@ namespace hfpd
   NewtonAmgSolver<dim>::solve(std::vector<double> &u,
                               const double         scale,
                               const unsigned int   step,
-                              const double         t)
+                              const double         t,
+                              const double         reduction)
   {
     const auto       &solid   = problem.peridynamic_solid();
     const std::size_t n_owned = solid.n_owned_nodes();
@@ -273,12 +275,18 @@ namespace hfpd
           for (unsigned int d = 0; d < dim; ++d)
             rhs[dim * solid.global_index[i] + d] = r[dim * i + d];
         rhs.compress(VectorOperation::insert);
-        // The linear solve only needs to beat the Newton tolerance.
+        // The linear solve only needs to beat the Newton tolerance, or,
+        // inexact, to cut the residual by the reduction asked for.
         SolverControl control(problem.parameters().solid.max_cg_iterations,
-                              0.1 * tol * scale,
+                              std::max(0.1 * tol * scale,
+                                       reduction * result.residual),
                               false,
                               false);
-        TrilinosWrappers::SolverCG cg(control);
+        // deal.II's CG rather than AztecOO's: AztecOO recomputes the
+        // matrix's infinity norm (a full pass over the wide PD rows, which
+        // Epetra does not cache) at every solve, 6.5 % of a fluid-driven
+        // run's time at the paper's resolution.
+        SolverCG<TrilinosWrappers::MPI::Vector> cg(control);
         try
           {
             const auto scope = section(problem.timer, "solid: CG");
@@ -318,6 +326,8 @@ namespace hfpd
                               tol,
                               step,
                               t);
+        if (reduction > 0)
+          break;
       }
     return result;
   }

@@ -192,6 +192,7 @@ namespace hfpd
   double
   QuasiStaticSolver<dim>::update_loads(const double t)
   {
+    const auto scope = section(timer, "solid: loads");
     bcs.update(t);
     for (std::size_t k = 0; k < u.size(); ++k)
       if (bcs.constrained[k])
@@ -215,7 +216,9 @@ namespace hfpd
 
   template <int dim>
   typename QuasiStaticSolver<dim>::Report
-  QuasiStaticSolver<dim>::solve_once(const unsigned int step, const double t)
+  QuasiStaticSolver<dim>::solve_once(const unsigned int step,
+                                     const double       t,
+                                     const double       reduction)
   {
     const double scale = update_loads(t);
     Report       report;
@@ -234,7 +237,7 @@ namespace hfpd
       }
     if (newton)
       {
-        const auto result = newton->solve(u, scale, step, t);
+        const auto result = newton->solve(u, scale, step, t, reduction);
         report.iterations        = result.iterations;
         report.linear_iterations = result.linear_iterations;
         report.residual          = result.residual / scale;
@@ -252,11 +255,31 @@ namespace hfpd
   template <int dim>
   typename QuasiStaticSolver<dim>::Report
   QuasiStaticSolver<dim>::solve_without_breaking(const unsigned int step,
-                                                 const double       t)
+                                                 const double       t,
+                                                 const double       reduction)
   {
-    Report report       = solve_once(step, t);
+    Report report       = solve_once(step, t, reduction);
     report.frozen_nodes = n_frozen_nodes;
     return report;
+  }
+
+  template <int dim>
+  types::global_dof_index
+  QuasiStaticSolver<dim>::break_bonds()
+  {
+    types::global_dof_index broken;
+    {
+      const auto scope = section(timer, "solid: bond breaking");
+      broken           = solid.break_bonds(u, s_c);
+    }
+    if (broken > 0)
+      {
+        forces.update_broken_bonds();
+        tangent_changed  = true;
+        const auto scope = section(timer, "solid: detached nodes");
+        update_frozen();
+      }
+    return broken;
   }
 
   template <int dim>
@@ -271,18 +294,10 @@ namespace hfpd
         total.iterations += once.iterations;
         total.linear_iterations += once.linear_iterations;
         total.residual = once.residual;
-        types::global_dof_index broken;
-        {
-          const auto scope = section(timer, "solid: bond breaking");
-          broken           = solid.break_bonds(u, s_c);
-        }
+        const types::global_dof_index broken = break_bonds();
         total.bonds_broken += broken;
         if (broken == 0)
           break;
-        forces.update_broken_bonds();
-        tangent_changed  = true;
-        const auto scope = section(timer, "solid: detached nodes");
-        update_frozen();
         if (round + 1 >= prm.solid.max_cascade_rounds)
           {
             total.cascade_capped = true;

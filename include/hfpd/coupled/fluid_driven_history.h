@@ -30,8 +30,10 @@ namespace hfpd
     void
     record(const Row &row, const bool sample_time);
 
+    /// The summary; the coupling iterations per step only if
+    /// @p with_iterations.
     void
-    print(ConditionalOStream &out) const;
+    print(ConditionalOStream &out, const bool with_iterations) const;
 
   private:
     double           x0, dx;

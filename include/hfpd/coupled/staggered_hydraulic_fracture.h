@@ -74,8 +74,21 @@ namespace hfpd
     drained_compliance(const Parameters &prm);
 
   private:
+    /// Solve the solid under the current pressure and add its counts to
+    /// @p report: with the cascade if @p breaking, else without breaking,
+    /// inexactly for a @p reduction > 0 (QuasiStaticSolver).
     void
-    solve_solid(const double time, const unsigned int step, Report &report);
+    solve_solid(const double       time,
+                const unsigned int step,
+                Report            &report,
+                const double       reduction = 0,
+                const bool         breaking  = true);
+
+    void
+    extrapolate(const std::vector<double>           &u_n,
+                const TrilinosWrappers::MPI::Vector &p_n,
+                TrilinosWrappers::MPI::Vector       &owned_scratch,
+                TrilinosWrappers::MPI::Vector       &p_guess);
 
     DarcyFlow<dim>             &flow;
     QuasiStaticSolver<dim>     &solid;
@@ -85,6 +98,7 @@ namespace hfpd
     std::vector<double>         u_previous; // u^{n-1}, dim per local node
     TrilinosWrappers::MPI::Vector p_previous; // p^{n-1} (ghosted)
     TrilinosWrappers::MPI::Vector du, volume;
+    bool broke_last_step = false; // no extrapolation across a jump
   };
 } // namespace hfpd
 

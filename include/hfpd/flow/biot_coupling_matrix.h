@@ -14,6 +14,7 @@
 
 #include <deal.II/base/index_set.h>
 #include <deal.II/dofs/dof_handler.h>
+#include <deal.II/lac/full_matrix.h>
 #include <deal.II/lac/trilinos_sparse_matrix.h>
 #include <deal.II/lac/trilinos_vector.h>
 
@@ -38,7 +39,10 @@ namespace hfpd
 
     /// (Re)compute Q^T from the element properties of @p coupling (owned
     /// and ghost cells must be up to date). Each rank assembles its owned
-    /// rows from all cells around them, so no entries travel.
+    /// rows from all cells around them, so no entries travel. Q depends on
+    /// the properties through the cells' Biot coefficients alone: when none
+    /// changed (the fluid-driven scene updates the properties every step,
+    /// the zones seldom), nothing is done.
     void
     assemble(const DamagePermeabilityCoupling<dim> &coupling);
 
@@ -77,6 +81,11 @@ namespace hfpd
     IndexSet                       owned_displacement;
     TrilinosWrappers::SparseMatrix matrix_qt, matrix_q;
     bool                           has_pattern = false;
+    // Per active cell: the Biot coefficient Q was last assembled with, and
+    // the element matrix without it (computed once: building FEValues for
+    // every cell at every step was 16 % of Ex. 5's run time).
+    std::vector<double>             assembled_alpha;
+    std::vector<FullMatrix<double>> unit_matrices;
   };
 } // namespace hfpd
 

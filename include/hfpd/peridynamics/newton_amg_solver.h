@@ -31,12 +31,16 @@ namespace hfpd
   public:
     explicit NewtonAmgSolver(QuasiStaticSolver<dim> &problem);
 
-    /// Newton steps from @p u until |r| <= tolerance * @p scale.
+    /// Newton steps from @p u until |r| <= tolerance * @p scale. With a
+    /// @p reduction in (0, 1): one Newton step at most, whose CG stops once
+    /// it has cut |r| by that factor (or reached the tolerance), for the
+    /// inexact inner solves of a coupling iteration.
     SolidSolveResult
     solve(std::vector<double> &u,
           const double         scale,
           const unsigned int   step,
-          const double         t);
+          const double         t,
+          const double         reduction = 0);
 
     /// Bytes held by the matrix and the multigrid hierarchy on this rank.
     std::size_t

@@ -97,9 +97,18 @@ namespace hfpd
     Report
     solve(const unsigned int step, const double t);
 
-    /// Equilibrium at time @p t without breaking bonds.
+    /// Equilibrium at time @p t without breaking bonds; with a
+    /// @p reduction > 0, one inexact Newton step (NewtonAmgSolver::solve()).
     Report
-    solve_without_breaking(const unsigned int step, const double t);
+    solve_without_breaking(const unsigned int step,
+                           const double       t,
+                           const double       reduction = 0);
+
+    /// One round of the cascade on the current state: break the bonds over
+    /// s_c, then update the forces, the tangent and the frozen nodes.
+    /// Returns the bonds broken.
+    types::global_dof_index
+    break_bonds();
 
     /// Displacement of the local nodes (dim per node, halo filled).
     const std::vector<double> &
@@ -166,6 +175,13 @@ namespace hfpd
     }
 
     /// The tangent changed (bonds broke): preconditioners must be rebuilt.
+    /// Nodes frozen by the detach rule, over all ranks.
+    types::global_dof_index
+    n_frozen() const
+    {
+      return n_frozen_nodes;
+    }
+
     bool tangent_changed = true;
 
     /// Optional timer ("solid: ..." sections).
@@ -173,7 +189,9 @@ namespace hfpd
 
   private:
     Report
-    solve_once(const unsigned int step, const double t);
+    solve_once(const unsigned int step,
+               const double       t,
+               const double       reduction = 0);
     /// Mark the components to freeze: prescribed ones and those of nodes
     /// cut off from every prescribed node.
     void
