@@ -71,7 +71,10 @@ namespace hfpd
       if (!cell->is_artificial())
         alpha[cell->active_cell_index()] =
           biot_coefficient(coupling[cell->active_cell_index()]);
-    if (alpha == assembled_alpha)
+    // Zeroing and compressing the matrices is collective: every rank
+    // reassembles when any rank's coefficients changed.
+    const bool changed = alpha != assembled_alpha;
+    if (Utilities::MPI::max(changed ? 1 : 0, dofs.get_communicator()) == 0)
       return;
     assembled_alpha = alpha;
     if (unit_matrices.empty())
