@@ -2,8 +2,7 @@
 # Paper Ex. 5 (cases 1-3) and Ex. 6 (case 1 at Q = 2e-3, 4e-3, 6e-3) on a
 # coarser grid than the paper's: dx = 0.02 m (delta = 0.06 m, 10,404 nodes)
 # and dt = 10 ms (the paper: 0.01 m, 1 ms), with the scenes' tolerances
-# (fixed-stress coupling 1e-3, solid residual 1e-6); the Ex. 6 runs
-# end at 1.2 s (doc/examples.md says why: the cost of a coupled step). The scenes
+# (fixed-stress coupling 1e-3, solid residual 1e-6), all to 2.4 s. The scenes
 # are the prm/natural_cracks_case*.prm files with those entries changed by
 # sed. Two runs at a time (one per core); then the figures and the table of
 # checked features: doc/figures/fluid_driven_*.png, doc/fluid_driven_table.md.
@@ -26,9 +25,7 @@ coarse prm/natural_cracks_case1.prm case1 1e-3 > "$results/case1.prm"
 coarse prm/natural_cracks_case2.prm case2 1e-3 > "$results/case2.prm"
 coarse prm/natural_cracks_case3.prm case3 1e-3 > "$results/case3.prm"
 for q in 2e-3 4e-3 6e-3; do
-  coarse prm/natural_cracks_case1.prm "rate_$q" "$q" |
-    sed -e 's/End time  = 2.4/End time  = 1.2/' -e 's/Sample times    = 0.1, 1, 2.4/Sample times    = 0.1, 1.2/' \
-    > "$results/rate_$q.prm"
+  coarse prm/natural_cracks_case1.prm "rate_$q" "$q" > "$results/rate_$q.prm"
 done
 run() { "$hfpd" "$results/$1.prm" > "$results/$1.log" 2>&1 || echo "$1 failed (see $results/$1.log)"; }
 for pair in "case1 case2" "case3 rate_2e-3" "rate_4e-3 rate_6e-3"; do

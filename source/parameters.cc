@@ -534,9 +534,8 @@ namespace hfpd
     prm.declare_entry("Maximum coupling iterations",
                       "50",
                       Integer(1),
-                      "'fixed stress': iterations per step (per round of "
-                      "bond breaking with an inner solid reduction) before "
-                      "the run stops with an error.");
+                      "'fixed stress': iterations per step and round of "
+                      "bond breaking before the run stops with an error.");
     prm.declare_entry(
       "Inner solid reduction",
       "0.3",

@@ -1,0 +1,29 @@
+#!/usr/bin/env bash
+# Paper Ex. 5 (cases 1-3) at the paper's resolution: the scenes
+# prm/natural_cracks_case*.prm as shipped (dx = 0.01 m, 40,804 nodes,
+# dt = 1 ms, 2,400 steps), each on RANKS ranks (default 2), one after the
+# other, with Output/Timing; then the figures and the table of checked
+# features: doc/figures/fluid_driven_paper_*.png,
+# doc/fluid_driven_paper_table.md. About 25-35 minutes per case on the
+# 2-core AMD EPYC VM (doc/benchmarks.md section 5).
+# Usage (after scripts/hfpd.sh builds hfpd):
+#   bash scripts/verify_fluid_driven_paper.sh [CASES [RANKS]]   e.g. "1 2 3" 2
+set -euo pipefail
+cd "$(dirname "$0")/.."
+source scripts/ensure_matplotlib.sh
+cases=${1:-1 2 3}
+ranks=${2:-2}
+results=hfpd-results/fluid_driven_paper
+hfpd=${HFPD:-$PWD/build/hfpd}
+mkdir -p doc/figures "$results"
+export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+for c in $cases; do
+  sed -e "s|set Output directory = .*|set Output directory = $results/case$c|" \
+    "prm/natural_cracks_case$c.prm" > "$results/case$c.prm"
+  printf 'subsection Output\n  set Timing = true\nend\n' >> "$results/case$c.prm"
+  mpirun -np "$ranks" "$hfpd" "$results/case$c.prm" > "$results/case$c.log" 2>&1 ||
+    echo "case $c failed (see $results/case$c.log)"
+done
+/usr/bin/python3 scripts/plot_fluid_driven.py "$results" doc/figures doc/fluid_driven_paper_table.md \
+  0.01 1.005 fluid_driven_paper \
+  "The paper's resolution: dx = 0.01 m, delta = 0.03 m, dt = 1 ms, the scenes as shipped (scripts/verify_fluid_driven_paper.sh)."
