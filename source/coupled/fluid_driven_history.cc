@@ -37,7 +37,7 @@ namespace hfpd
 
   void
   FluidDrivenHistory::print(ConditionalOStream &out,
-                              const bool          with_iterations) const
+                            const bool          with_iterations) const
   {
     const auto line = [&](const Row &r) {
       out << "t = " << std::setprecision(4) << r.time

@@ -3,7 +3,6 @@
 
 #include <deal.II/lac/solver_cg.h>
 #include <deal.II/lac/solver_control.h>
-#include <deal.II/lac/trilinos_solver.h>
 #include <deal.II/lac/trilinos_sparsity_pattern.h>
 
 #include <hfpd/errors.h>
@@ -284,8 +283,9 @@ namespace hfpd
                               false);
         // deal.II's CG rather than AztecOO's: AztecOO recomputes the
         // matrix's infinity norm (a full pass over the wide PD rows, which
-        // Epetra does not cache) at every solve, 6.5 % of a fluid-driven
-        // run's time at the paper's resolution.
+        // Epetra does not cache) and sets itself up at every solve. On the
+        // short inexact solves of Ex. 5 at the paper's resolution the
+        // solid's CG time fell from 28.7 s to 16.0 s (30 steps, 2 ranks).
         SolverCG<TrilinosWrappers::MPI::Vector> cg(control);
         try
           {
