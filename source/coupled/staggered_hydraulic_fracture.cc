@@ -90,8 +90,8 @@ namespace hfpd
               {
                 if (p_previous.size() == 0)
                   p_previous = flow.pressure();
-                TrilinosWrappers::MPI::Vector extrapolated(flow.pressure());
-                extrapolated.sadd(2., -1., p_previous);
+                const TrilinosWrappers::MPI::Vector extrapolated =
+                  extrapolated_pressure(flow.pressure());
                 p_previous = flow.pressure();
                 report.flow = flow.advance(
                   time, dt, coupling, properties_changed, &volume, &extrapolated);
@@ -113,7 +113,10 @@ namespace hfpd
           relaxed(owned_p, comm);
         if (prm.fluid_driven.extrapolate && p_previous.size() > 0 &&
             !broke_last_step)
-          extrapolate(u_n, p_n, relaxed, p_k);
+          {
+            p_k = extrapolated_pressure(p_n);
+            extrapolate_displacement(u_n);
+          }
         const double reduction = prm.fluid_driven.inner_solid_reduction;
         double       omega     = 1;
         // Each round of bond breaking restarts the relaxation.
@@ -219,21 +222,30 @@ namespace hfpd
     return report;
   }
 
-  // The guess 2 x^n - x^{n-1} for p and for u on the DoFs that are not
-  // frozen (a frozen node is held at its u^n; the prescribed values are
-  // reset by the solid's loads anyway).
+  // 2 p^n - p^{n-1}, on the owned entries, with the ghosts imported.
+  template <int dim>
+  TrilinosWrappers::MPI::Vector
+  StaggeredHydraulicFracture<dim>::extrapolated_pressure(
+    const TrilinosWrappers::MPI::Vector &p_n) const
+  {
+    const IndexSet &owned = flow.dof_handler().locally_owned_dofs();
+    TrilinosWrappers::MPI::Vector owned_part(owned, p_n.get_mpi_communicator());
+    for (const auto i : owned)
+      owned_part[i] = 2 * p_n[i] - p_previous[i];
+    owned_part.compress(VectorOperation::insert);
+    TrilinosWrappers::MPI::Vector result(p_n);
+    result = owned_part;
+    return result;
+  }
+
+  // 2 u^n - u^{n-1} on the DoFs that are not frozen (a frozen node is held
+  // at its u^n; the prescribed values are reset by the solid's loads
+  // anyway).
   template <int dim>
   void
-  StaggeredHydraulicFracture<dim>::extrapolate(
-    const std::vector<double>           &u_n,
-    const TrilinosWrappers::MPI::Vector &p_n,
-    TrilinosWrappers::MPI::Vector       &owned_scratch,
-    TrilinosWrappers::MPI::Vector       &p_guess)
+  StaggeredHydraulicFracture<dim>::extrapolate_displacement(
+    const std::vector<double> &u_n)
   {
-    for (const auto i : flow.dof_handler().locally_owned_dofs())
-      owned_scratch[i] = 2 * p_n[i] - p_previous[i];
-    owned_scratch.compress(VectorOperation::insert);
-    p_guess = owned_scratch;
     std::vector<double> &u      = solid.displacement();
     const auto          &frozen = solid.frozen();
     const std::size_t    n      = dim * solid.peridynamic_solid().n_owned_nodes();

@@ -84,11 +84,14 @@ namespace hfpd
                 const double       reduction = 0,
                 const bool         breaking  = true);
 
+    /// 2 p^n - p^{n-1} (ghosted like @p p_n), for the stabilised pass and
+    /// the extrapolated start of the fixed-stress iteration.
+    TrilinosWrappers::MPI::Vector
+    extrapolated_pressure(const TrilinosWrappers::MPI::Vector &p_n) const;
+
+    /// Set the solid's u to 2 u^n - u^{n-1} where not frozen.
     void
-    extrapolate(const std::vector<double>           &u_n,
-                const TrilinosWrappers::MPI::Vector &p_n,
-                TrilinosWrappers::MPI::Vector       &owned_scratch,
-                TrilinosWrappers::MPI::Vector       &p_guess);
+    extrapolate_displacement(const std::vector<double> &u_n);
 
     DarcyFlow<dim>             &flow;
     QuasiStaticSolver<dim>     &solid;
