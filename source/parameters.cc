@@ -409,6 +409,17 @@ namespace hfpd
       "'adr': adaptive dynamic relaxation (Kilic and Madenci 2010), the "
       "paper's method, much slower.");
     prm.declare_entry(
+      "Newton operator",
+      "matrix free",
+      Selection("matrix free|assembled"),
+      "How 'newton amg' applies the tangent K in its CG. 'matrix free': K v "
+      "= -F(v) by a force evaluation (the linearised force is linear in u), "
+      "and the multigrid is built on K's bond part alone, which couples each "
+      "node to its family (delta) instead of 2 delta: a seventh of the "
+      "entries and memory. 'assembled': the whole 2-delta tangent as a "
+      "Trilinos matrix for both. Same solution to the CG tolerance; "
+      "doc/benchmarks.md compares the two.");
+    prm.declare_entry(
       "Pore pressure force",
       "peridynamic",
       Selection("peridynamic|finite element"),
@@ -466,6 +477,7 @@ namespace hfpd
     critical_stretch      = prm.get_double("Critical stretch s_c");
     body_force            = prm.get("Body force");
     solver                = prm.get("Solver");
+    newton_operator       = prm.get("Newton operator");
     pore_pressure_force   = prm.get("Pore pressure force");
     residual_tolerance    = prm.get_double("Residual tolerance");
     max_newton_iterations = prm.get_integer("Maximum Newton iterations");

@@ -133,6 +133,7 @@ namespace hfpd
     double       critical_stretch; // 0: from Gc
     std::string  body_force;
     std::string  solver;
+    std::string  newton_operator;
     std::string  pore_pressure_force;
     double       residual_tolerance;
     unsigned int max_newton_iterations;

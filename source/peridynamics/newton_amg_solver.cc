@@ -20,7 +20,14 @@ namespace hfpd
   template <int dim>
   NewtonAmgSolver<dim>::NewtonAmgSolver(QuasiStaticSolver<dim> &problem)
     : problem(problem)
-  {}
+    , matrix_free(problem.parameters().solid.newton_operator == "matrix free")
+  {
+    if (matrix_free)
+      tangent = std::make_unique<OsbTangentOperator<dim>>(problem);
+  }
+
+  template <int dim>
+  NewtonAmgSolver<dim>::~NewtonAmgSolver() = default;
 
   namespace
   {
@@ -63,7 +70,7 @@ namespace hfpd
             std::vector<types::global_dof_index> nodes;
             for (std::size_t i = begin; i < end; ++i)
               {
-                forces.tangent_pattern(i, columns, slot);
+                forces.tangent_pattern(i, columns, slot, !matrix_free);
                 // Sort the nodes, not the dim times as many DoFs.
                 nodes.clear();
                 for (const auto k : columns)
@@ -140,7 +147,7 @@ namespace hfpd
         auto &s = scratch.get();
         for (std::size_t i = begin; i < end; ++i)
           {
-            forces.tangent_row(i, s.columns, s.blocks, s.slot);
+            forces.tangent_row(i, s.columns, s.blocks, s.slot, !matrix_free);
             for (unsigned int r = 0; r < dim; ++r)
               {
                 int       n_entries;
@@ -176,6 +183,14 @@ namespace hfpd
           }
       },
       256);
+    if (matrix_free)
+      {
+        TrilinosWrappers::MPI::Vector diagonal(owned_dofs, solid.communicator());
+        for (const auto g : owned_dofs)
+          diagonal[g] = matrix.diag_element(g);
+        diagonal.compress(VectorOperation::insert);
+        tangent->set_frozen_diagonal(diagonal);
+      }
   }
 
   // ML smoothed aggregation with the rigid-body modes as its null space:
@@ -290,7 +305,10 @@ namespace hfpd
         try
           {
             const auto scope = section(problem.timer, "solid: CG");
-            cg.solve(matrix, increment, rhs, *amg);
+            if (matrix_free)
+              cg.solve(*tangent, increment, rhs, *amg);
+            else
+              cg.solve(matrix, increment, rhs, *amg);
           }
         catch (const std::exception &)
           {

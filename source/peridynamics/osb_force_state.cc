@@ -222,7 +222,8 @@ namespace hfpd
   void
   OsbForceState<dim>::tangent_pattern(const std::size_t          i,
                                       std::vector<std::int32_t> &columns,
-                                      std::vector<std::int32_t> &slot) const
+                                      std::vector<std::int32_t> &slot,
+                                      const bool with_dilatation) const
   {
     const auto &bonds = solid.families();
     columns.clear();
@@ -238,8 +239,9 @@ namespace hfpd
       {
         const std::size_t j = bonds.neighbour[a];
         add(j);
-        for (auto b2 = bonds.offsets[j]; b2 < bonds.offsets[j + 1]; ++b2)
-          add(bonds.neighbour[b2]);
+        if (with_dilatation)
+          for (auto b2 = bonds.offsets[j]; b2 < bonds.offsets[j + 1]; ++b2)
+            add(bonds.neighbour[b2]);
       }
     for (const auto k : columns)
       slot[k] = -1;
@@ -256,7 +258,8 @@ namespace hfpd
   OsbForceState<dim>::tangent_row(const std::size_t          i,
                                   std::vector<std::int32_t> &columns,
                                   std::vector<double>       &blocks,
-                                  std::vector<std::int32_t> &slot) const
+                                  std::vector<std::int32_t> &slot,
+                                  const bool with_dilatation) const
   {
     const auto   &bonds = solid.families();
     const auto   &x     = solid.position;
@@ -323,15 +326,20 @@ namespace hfpd
               Kj[r * dim + e] -= s * xi[r] * xi[e];
               Ki[r * dim + e] += s * xi[r] * xi[e];
             }
+        if (!with_dilatation)
+          continue;
         double v[dim];
         for (unsigned int e = 0; e < dim; ++e)
           v[e] = Vi * c * wv * xi[e] / m[j];
         subtract_dilatation(j, v);
       }
-    double v[dim];
-    for (unsigned int e = 0; e < dim; ++e)
-      v[e] = Vi * c * g_i[e] / m[i];
-    subtract_dilatation(i, v);
+    if (with_dilatation)
+      {
+        double v[dim];
+        for (unsigned int e = 0; e < dim; ++e)
+          v[e] = Vi * c * g_i[e] / m[i];
+        subtract_dilatation(i, v);
+      }
     for (const auto k : columns)
       slot[k] = -1;
   }

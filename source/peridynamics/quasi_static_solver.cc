@@ -101,14 +101,20 @@ namespace hfpd
   QuasiStaticSolver<dim>::residual(const std::vector<double> &u_trial,
                                    std::vector<double>       &r) const
   {
-    const auto          scope = section(timer, "solid: force evaluation");
-    std::vector<double> theta;
-    forces.dilatation(u_trial, theta);
-    forces.internal_force(u_trial, theta, r);
+    if (!cache_valid || u_trial != cached_u)
+      {
+        const auto          scope = section(timer, "solid: force evaluation");
+        std::vector<double> theta;
+        forces.dilatation(u_trial, theta);
+        forces.internal_force(u_trial, theta, cached_force);
+        cached_u    = u_trial;
+        cache_valid = true;
+      }
+    r.resize(cached_force.size());
     double norm2 = 0;
     for (std::size_t k = 0; k < r.size(); ++k)
       {
-        r[k] = is_frozen[k] ? 0. : r[k] + external[k];
+        r[k] = is_frozen[k] ? 0. : cached_force[k] + external[k];
         norm2 += r[k] * r[k];
       }
     return std::sqrt(Utilities::MPI::sum(norm2, solid.communicator()));
@@ -207,11 +213,33 @@ namespace hfpd
         external[dim * i + d] +=
           solid.volume[i] * body[d] + bcs.traction_force[dim * i + d];
 
-    std::vector<double> r, u_prescribed(u.size(), 0.);
+    // The load scale |r_0|: the residual of the prescribed displacements
+    // alone. It bypasses residual()'s cache, which should keep the force at
+    // the solver's u. The force is linear in u, so with every prescribed
+    // value zero (fixed sides) the internal part is zero and no bond loop
+    // is needed.
+    std::vector<double> u_prescribed(u.size(), 0.), force;
+    bool                any_prescribed = false;
     for (std::size_t k = 0; k < u.size(); ++k)
-      if (bcs.constrained[k])
-        u_prescribed[k] = u[k];
-    return residual(u_prescribed, r);
+      if (bcs.constrained[k] && u[k] != 0)
+        {
+          u_prescribed[k] = u[k];
+          any_prescribed  = true;
+        }
+    force.assign(external.size(), 0.);
+    // (A local decision: u holds the halo's prescribed values too.)
+    if (any_prescribed)
+      {
+        const auto          scope = section(timer, "solid: force evaluation");
+        std::vector<double> theta;
+        forces.dilatation(u_prescribed, theta);
+        forces.internal_force(u_prescribed, theta, force);
+      }
+    double norm2 = 0;
+    for (std::size_t k = 0; k < force.size(); ++k)
+      if (!is_frozen[k])
+        norm2 += (force[k] + external[k]) * (force[k] + external[k]);
+    return std::sqrt(Utilities::MPI::sum(norm2, solid.communicator()));
   }
 
   template <int dim>
@@ -275,6 +303,7 @@ namespace hfpd
     if (broken > 0)
       {
         forces.update_broken_bonds();
+        cache_valid      = false;
         tangent_changed  = true;
         const auto scope = section(timer, "solid: detached nodes");
         update_frozen();

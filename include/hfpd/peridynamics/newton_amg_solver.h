@@ -7,6 +7,7 @@
 #include <deal.II/lac/trilinos_sparse_matrix.h>
 #include <deal.II/lac/trilinos_vector.h>
 
+#include <hfpd/peridynamics/osb_tangent_operator.h>
 #include <hfpd/peridynamics/quasi_static_solver.h>
 
 #include <memory>
@@ -25,11 +26,17 @@ namespace hfpd
   /// rotations), as physics.md section 3 says. The pattern is built once
   /// (broken bonds included); values and the multigrid hierarchy are
   /// rebuilt only when bonds break.
+  ///
+  /// With 'Solid/Newton operator = matrix free' the CG applies K through
+  /// the force state (OsbTangentOperator) and the matrix holds only K's
+  /// bond part, on the delta-wide family pattern, to build the multigrid:
+  /// the V-cycle and its set-up then work on a seventh of the entries.
   template <int dim>
   class NewtonAmgSolver
   {
   public:
     explicit NewtonAmgSolver(QuasiStaticSolver<dim> &problem);
+    ~NewtonAmgSolver();
 
     /// Newton steps from @p u until |r| <= tolerance * @p scale. With a
     /// @p reduction in (0, 1): one Newton step at most, whose CG stops once
@@ -55,6 +62,8 @@ namespace hfpd
     build_preconditioner();
 
     QuasiStaticSolver<dim>                            &problem;
+    const bool                                         matrix_free;
+    std::unique_ptr<OsbTangentOperator<dim>>           tangent;
     IndexSet                                           owned_dofs;
     TrilinosWrappers::SparseMatrix                     matrix;
     std::unique_ptr<TrilinosWrappers::PreconditionAMG> amg;

@@ -74,19 +74,27 @@ namespace hfpd
     /// Row i of the tangent K = -dF/du (owned i): the local column nodes
     /// and their dim x dim blocks (row-major), both resized by the call.
     /// Thread-safe with one @p slot vector (n_local_nodes entries of -1)
-    /// per thread.
+    /// per thread. Without @p with_dilatation only the bond part B (the
+    /// b term, coupling i to its family within delta) is returned: a
+    /// stiffness close to K (for nu < 1/4 it is the stiffer of the two, by
+    /// (2 mu)/(lambda + mu) = 1.2 in bulk at nu = 0.2 in plane strain) on a
+    /// seventh of the entries, which the matrix-free Newton solver uses to
+    /// build its multigrid preconditioner.
     void
     tangent_row(const std::size_t          i,
                 std::vector<std::int32_t> &columns,
                 std::vector<double>       &blocks,
-                std::vector<std::int32_t> &slot) const;
+                std::vector<std::int32_t> &slot,
+                const bool                 with_dilatation = true) const;
 
     /// Local nodes coupled to node i by the tangent (within 2 delta,
-    /// counting broken bonds, so that the pattern never changes).
+    /// counting broken bonds, so that the pattern never changes), or by
+    /// its bond part alone (the family, within delta).
     void
     tangent_pattern(const std::size_t          i,
                     std::vector<std::int32_t> &columns,
-                    std::vector<std::int32_t> &slot) const;
+                    std::vector<std::int32_t> &slot,
+                    const bool                 with_dilatation = true) const;
 
     /// Collapsed (Cauchy) stress of owned node i, sum_j t_ij xi (x) xi/|xi|
     /// V_j: plane-strain or 3D Hooke's law for a uniform strain.

@@ -205,6 +205,12 @@ namespace hfpd
     std::vector<double>                    u, alpha_p, external;
     std::vector<bool>                      is_frozen;
     types::global_dof_index                n_frozen_nodes = 0;
+    /// The internal force at the last u residual() evaluated (bitwise the
+    /// same u, and no bond broken since): a coupling iteration asks for the
+    /// residual at the u the previous solve ended with, under a new pore
+    /// pressure, which changes only the external part.
+    mutable std::vector<double>            cached_u, cached_force;
+    mutable bool                           cache_valid = false;
     std::unique_ptr<NewtonAmgSolver<dim>>  newton;
     std::unique_ptr<AdrSolver<dim>>        adr;
   };

@@ -1,0 +1,60 @@
+#include <hfpd/peridynamics/osb_tangent_operator.h>
+
+namespace hfpd
+{
+  template <int dim>
+  OsbTangentOperator<dim>::OsbTangentOperator(
+    const QuasiStaticSolver<dim> &problem)
+    : problem(problem)
+  {
+    const auto &solid = problem.peridynamic_solid();
+    const auto &owned = solid.node_dof_handler().locally_owned_dofs();
+    const auto  first = owned.n_elements() ? owned.nth_index_in_set(0) : 0;
+    row.resize(solid.n_owned_nodes());
+    for (std::size_t i = 0; i < row.size(); ++i)
+      row[i] = dim * (solid.global_index[i] - first);
+  }
+
+  template <int dim>
+  void
+  OsbTangentOperator<dim>::set_frozen_diagonal(
+    const TrilinosWrappers::MPI::Vector &diagonal)
+  {
+    frozen_diagonal = diagonal;
+  }
+
+  template <int dim>
+  void
+  OsbTangentOperator<dim>::vmult(TrilinosWrappers::MPI::Vector       &dst,
+                                 const TrilinosWrappers::MPI::Vector &src) const
+  {
+    const auto       &solid   = problem.peridynamic_solid();
+    const auto       &frozen  = problem.frozen();
+    const std::size_t n_owned = solid.n_owned_nodes();
+    const double     *in      = src.trilinos_vector()[0];
+    v.assign(dim * solid.n_local_nodes(), 0.);
+    for (std::size_t i = 0; i < n_owned; ++i)
+      for (unsigned int d = 0; d < dim; ++d)
+        v[dim * i + d] = in[row[i] + d];
+    problem.set_owned(v);
+    // Zero columns at the frozen components, the halo's included (the
+    // frozen flags of halo copies agree with their owners').
+    for (std::size_t k = 0; k < v.size(); ++k)
+      if (frozen[k])
+        v[k] = 0;
+    const auto &forces = problem.force_state();
+    forces.dilatation(v, theta);
+    forces.internal_force(v, theta, force);
+    double       *out      = dst.trilinos_vector()[0];
+    const double *diagonal = frozen_diagonal.trilinos_vector()[0];
+    for (std::size_t i = 0; i < n_owned; ++i)
+      for (unsigned int d = 0; d < dim; ++d)
+        {
+          const std::size_t l = row[i] + d;
+          out[l] = frozen[dim * i + d] ? diagonal[l] * in[l] : -force[dim * i + d];
+        }
+  }
+
+  template class OsbTangentOperator<2>;
+  template class OsbTangentOperator<3>;
+} // namespace hfpd
