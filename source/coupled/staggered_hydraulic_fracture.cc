@@ -121,17 +121,18 @@ namespace hfpd
         double       omega     = 1;
         // Each round of bond breaking restarts the relaxation.
         unsigned int round_start = 0, rounds = 0;
+        // The flow's matrix, constraints and right-hand side but for the
+        // iterate's terms once per step; its CG iterations summed.
+        flow.begin_coupled_step(time, dt, coupling, properties_changed);
+        unsigned int flow_iterations = 0;
         for (unsigned int k = 0;; ++k)
           {
-            if (k > 0)
-              flow.restart_step();
             {
               const auto scope = section(solid.timer, "coupling: skeleton volume");
               solid.displacement_change(u_n, du);
               biot.volume_change(du, volume);
             }
-            report.flow = flow.advance(
-              time, dt, coupling, properties_changed && k == 0, &volume, &p_k);
+            flow_iterations += flow.solve_coupled_iterate(p_k, volume);
             // The pressure change of this iteration against that of the step.
             double change = 0, step_change = 0;
             const auto &p_new = flow.pressure();
@@ -208,10 +209,13 @@ namespace hfpd
         u_previous      = u_n;
         p_previous      = p_n;
         broke_last_step = report.solid.bonds_broken > 0;
-        // The balance with the skeleton's change of the whole step.
+        // The checks and the balance of the final state, p^{n+1} and the
+        // skeleton's change of the whole step Q^T (u^{n+1} - u^n), once.
         solid.displacement_change(u_n, du);
         biot.volume_change(du, volume);
-        report.flow.skeleton_change = volume.mean_value() * volume.size();
+        report.flow =
+          flow.complete_step(flow.pressure(), time, dt, coupling, &volume);
+        report.flow.linear_iterations = flow_iterations;
       }
     catch (const NumericalError &e)
       {

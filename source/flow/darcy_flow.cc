@@ -101,6 +101,7 @@ namespace hfpd
       locations.push_back(source.location);
     source_points = std::make_unique<PointEvaluator<dim>>(dofs, locations);
     matrix_dt     = -1;
+    fixed_stress_mass.clear(); // begin_coupled_step() builds it anew
   }
 
   template <int dim>
@@ -209,7 +210,8 @@ namespace hfpd
   DarcyFlow<dim>::assemble(const double                           time,
                            const double                           dt,
                            const DamagePermeabilityCoupling<dim> &coupling,
-                           const bool                             with_matrix)
+                           const bool                             with_matrix,
+                           const FixedStressTerms                &terms)
   {
     const double       theta = prm.time.theta;
     const double       mu_w  = prm.material.fluid_viscosity;
@@ -217,6 +219,8 @@ namespace hfpd
 
     if (with_matrix)
       system_matrix = 0;
+    if (terms.mass)
+      fixed_stress_mass = 0;
     system_rhs = 0;
 
     const MappingQ<dim>                  mapping(1);
@@ -226,11 +230,13 @@ namespace hfpd
                                   face_quadrature,
                                   update_values | update_quadrature_points |
                                     update_JxW_values);
-    FullMatrix<double>                   A(n, n), B(n, n);
+    FullMatrix<double>                   A(n, n), B(n, n), beta_mass(n, n);
     Vector<double>                       local_rhs(n), local_old(n);
     std::vector<types::global_dof_index> dof_indices(n);
 
     const double *p_old_local = old_solution.trilinos_vector()[0];
+    const double *p_k =
+      terms.iterate ? terms.iterate->trilinos_vector()[0] : nullptr;
     const int    *lid         = cell_local_indices.data();
     for (const auto &cell : dofs.active_cell_iterators())
       if (cell->is_locally_owned())
@@ -250,15 +256,15 @@ namespace hfpd
           for (unsigned int i = 0; i < n; ++i)
             local_old(i) = p_old_local[lid[i]];
           B.vmult(local_rhs, local_old);
-          if (beta > 0)
+          if (beta > 0 && p_k)
+            // + beta M p^k.
+            for (unsigned int i = 0; i < n; ++i)
+              for (unsigned int j = 0; j < n; ++j)
+                local_rhs(i) += beta * mass(i, j) * p_k[lid[j]];
+          if (beta > 0 && terms.mass)
             {
-              // + beta M p^k (p^k = p^n on the first pass).
-              const double *p_k = fixed_stress_iterate ?
-                                    fixed_stress_iterate->trilinos_vector()[0] :
-                                    p_old_local;
-              for (unsigned int i = 0; i < n; ++i)
-                for (unsigned int j = 0; j < n; ++j)
-                  local_rhs(i) += beta * mass(i, j) * p_k[lid[j]];
+              beta_mass.equ(beta, mass);
+              fixed_stress_mass.add(dof_indices, beta_mass);
             }
           lid += n;
 
@@ -288,15 +294,20 @@ namespace hfpd
 
     if (with_matrix)
       system_matrix.compress(VectorOperation::add);
+    if (terms.mass)
+      fixed_stress_mass.compress(VectorOperation::add);
     system_rhs.compress(VectorOperation::add);
   }
 
   template <int dim>
   unsigned int
-  DarcyFlow<dim>::solve()
+  DarcyFlow<dim>::solve(const TrilinosWrappers::MPI::Vector &initial_guess)
   {
+    // The constrained rows of the system read 0 = 0 (deal.II leaves the
+    // right-hand side zero there, distribute() sets the values): the
+    // guess is zero on them.
     TrilinosWrappers::MPI::Vector x(owned, comm);
-    x = old_solution;
+    x = initial_guess;
     constraints.set_zero(x);
     const double  rhs_norm = system_rhs.l2_norm();
     SolverControl control(prm.linear_solver.max_iterations,
@@ -354,6 +365,29 @@ namespace hfpd
   }
 
   template <int dim>
+  unsigned int
+  DarcyFlow<dim>::solve_step(const TrilinosWrappers::MPI::Vector &initial_guess,
+                             const double                         time)
+  {
+    try
+      {
+        return solve(initial_guess);
+      }
+    catch (const SolverControl::NoConvergence &e)
+      {
+        std::ostringstream message;
+        message << "the pressure solver (" << prm.linear_solver.type
+                << ") did not converge at t = " << time << " s: residual "
+                << e.last_residual << " after " << e.last_step
+                << " iterations (tolerance "
+                << prm.linear_solver.relative_tolerance
+                << " relative); raise 'Linear solver/Maximum iterations' or "
+                   "try 'Type = direct'";
+        throw NumericalError(message.str());
+      }
+  }
+
+  template <int dim>
   void
   DarcyFlow<dim>::check_finite(const double time) const
   {
@@ -391,6 +425,19 @@ namespace hfpd
                                 const DamagePermeabilityCoupling<dim> &coupling,
                                 const bool properties_changed)
   {
+    // p^k = p^n in the fixed-stress term, should beta be set.
+    return prepare_step(
+      time, dt, coupling, properties_changed, {&old_solution, false});
+  }
+
+  template <int dim>
+  bool
+  DarcyFlow<dim>::prepare_step(const double                           time,
+                               const double                           dt,
+                               const DamagePermeabilityCoupling<dim> &coupling,
+                               const bool              properties_changed,
+                               const FixedStressTerms &terms)
+  {
     old_solution = solution;
     {
       const auto scope = section(timer, "flow: constraints");
@@ -401,7 +448,12 @@ namespace hfpd
     crack_nodes_changed = false;
     {
       const auto scope = section(timer, "flow: assembly");
-      assemble(time, dt, coupling, with_matrix);
+      // M_beta goes with the matrix (and its scale).
+      assemble(time,
+               dt,
+               coupling,
+               with_matrix,
+               {terms.iterate, with_matrix && terms.mass});
     }
     if (with_matrix)
       {
@@ -422,6 +474,9 @@ namespace hfpd
             throw NumericalError(message.str());
           }
         system_matrix /= matrix_scale;
+        if (terms.mass)
+          fixed_stress_mass /= matrix_scale;
+        fixed_stress_mass_current = terms.mass;
         amg.reset();
         direct.reset();
         matrix_dt = dt;
@@ -455,9 +510,12 @@ namespace hfpd
                           const TrilinosWrappers::MPI::Vector *skeleton_change,
                           const TrilinosWrappers::MPI::Vector *iterate)
   {
-    fixed_stress_iterate = iterate;
-    assemble_step(time, dt, coupling, properties_changed);
-    fixed_stress_iterate = nullptr;
+    // p^k = p^n in the fixed-stress term if none is given.
+    prepare_step(time,
+                 dt,
+                 coupling,
+                 properties_changed,
+                 {iterate ? iterate : &old_solution, false});
     if (skeleton_change)
       {
         // Prescribed rows keep their values: only the free rows see it.
@@ -465,27 +523,66 @@ namespace hfpd
         constraints.set_zero(free_part);
         system_rhs.add(-1. / matrix_scale, free_part);
       }
-    unsigned int iterations = 0;
-    try
-      {
-        iterations = solve();
-      }
-    catch (const SolverControl::NoConvergence &e)
-      {
-        std::ostringstream message;
-        message << "the pressure solver (" << prm.linear_solver.type
-                << ") did not converge at t = " << time + dt << " s: residual "
-                << e.last_residual << " after " << e.last_step
-                << " iterations (tolerance "
-                << prm.linear_solver.relative_tolerance
-                << " relative); raise 'Linear solver/Maximum iterations' or "
-                   "try 'Type = direct'";
-        throw NumericalError(message.str());
-      }
-    StepReport report =
+    const unsigned int iterations = solve_step(old_solution, time + dt);
+    StepReport         report =
       complete_step(solution, time, dt, coupling, skeleton_change);
     report.linear_iterations = iterations;
     return report;
+  }
+
+  template <int dim>
+  void
+  DarcyFlow<dim>::begin_coupled_step(
+    const double                           time,
+    const double                           dt,
+    const DamagePermeabilityCoupling<dim> &coupling,
+    const bool                             properties_changed)
+  {
+    if (fixed_stress_mass.m() == 0)
+      {
+        // All couplings, the constrained DoFs' too: the free rows of
+        // M_beta p^k take p^k on them, as the cell loop's beta M p^k did.
+        TrilinosWrappers::SparsityPattern pattern(owned, owned, relevant, comm);
+        DoFTools::make_sparsity_pattern(dofs, pattern);
+        pattern.compress();
+        fixed_stress_mass.reinit(pattern);
+        coupled_rhs.reinit(owned, comm);
+        iterate_owned.reinit(owned, comm);
+        fixed_stress_rhs.reinit(owned, comm);
+      }
+    prepare_step(time,
+                 dt,
+                 coupling,
+                 properties_changed || !fixed_stress_mass_current,
+                 {nullptr, true});
+    coupled_rhs      = system_rhs;
+    coupled_step_end = time + dt;
+  }
+
+  template <int dim>
+  unsigned int
+  DarcyFlow<dim>::solve_coupled_iterate(
+    const TrilinosWrappers::MPI::Vector &fixed_stress_iterate,
+    const TrilinosWrappers::MPI::Vector &skeleton_change)
+  {
+    {
+      // begin_coupled_step()'s right-hand side + the free rows of
+      // beta M p^k - skeleton_change, all divided by matrix_scale (M_beta
+      // already is): advance()'s right-hand side to round-off (4e-16 of
+      // its largest entry on tests/scenes/fluid_driven_small.prm).
+      const auto scope = section(timer, "flow: fixed-stress right-hand side");
+      iterate_owned    = fixed_stress_iterate;
+      fixed_stress_mass.vmult(fixed_stress_rhs, iterate_owned);
+      fixed_stress_rhs.add(-1. / matrix_scale, skeleton_change);
+      constraints.set_zero(fixed_stress_rhs);
+      system_rhs = coupled_rhs;
+      system_rhs += fixed_stress_rhs;
+    }
+    const unsigned int iterations =
+      solve_step(fixed_stress_iterate, coupled_step_end);
+    const auto scope = section(timer, "flow: checks and balance");
+    check_finite(coupled_step_end);
+    return iterations;
   }
 
   // The discrete fluid balance of the step. With r = (S + theta dt H) p^{n+1}

@@ -82,19 +82,12 @@ namespace hfpd
     /// (alpha the element's volumetric Biot coefficient, zero in the
     /// fracture zone; compliance 1/K_dr), and the right-hand side
     /// beta M p^k, p^k the @p fixed_stress_iterate of advance() (p^n if
-    /// none). At a converged iteration (p^{k+1} = p^k) the beta terms
-    /// cancel; the balance leaves them out, so that an unconverged
-    /// iteration shows up as a balance error. 0 switches the split off.
+    /// none) or of solve_coupled_iterate(). At a converged iteration
+    /// (p^{k+1} = p^k) the beta terms cancel; the balance leaves them out,
+    /// so that an unconverged iteration shows up as a balance error. 0
+    /// switches the split off.
     void
     set_fixed_stress_compliance(const double compliance);
-
-    /// Repeat the last step: the next advance() starts again from the
-    /// pressure the last one started from.
-    void
-    restart_step()
-    {
-      solution = old_solution;
-    }
 
     /// Replace the pressure of the last step (a relaxed iterate of a
     /// coupling iteration; owned entries, the ghosts are filled here).
@@ -103,6 +96,35 @@ namespace hfpd
     {
       solution = p;
     }
+
+    /// The fixed-stress iteration's access to a step
+    /// (StaggeredHydraulicFracture). Between its iterations only the
+    /// right-hand side's beta M p^k and skeleton terms change, so a call
+    /// of advance() per iteration redid the constraints, the assembly loop
+    /// and the balance for nothing (259 of the flow's 621 s in a whole
+    /// Ex. 5 run at the paper's resolution), and its CG started from p^n.
+    /// Instead, once per step: begin_coupled_step()
+    /// takes p^n, makes the constraints of @p time + @p dt, assembles the
+    /// matrix if due (as advance()) and with it M_beta = sum over the cells
+    /// of beta M_cell, and the right-hand side without beta M p^k. Per
+    /// iteration: solve_coupled_iterate(). At the end of the step:
+    /// complete_step(pressure(), ...), for the balance of the final state.
+    void
+    begin_coupled_step(const double                           time,
+                       const double                           dt,
+                       const DamagePermeabilityCoupling<dim> &coupling,
+                       const bool properties_changed);
+
+    /// One flow solve of the step begun by begin_coupled_step(),
+    /// (S + beta + theta dt H) p = rhs + beta M p^k - skeleton_change, with
+    /// p^k the ghosted @p fixed_stress_iterate and @p skeleton_change
+    /// (owned) Q^T (u^k - u^n). The CG starts from p^k; pressure() is the
+    /// result, checked to be finite. Returns the CG iterations. Throws
+    /// NumericalError like advance().
+    unsigned int
+    solve_coupled_iterate(
+      const TrilinosWrappers::MPI::Vector &fixed_stress_iterate,
+      const TrilinosWrappers::MPI::Vector &skeleton_change);
 
     /// The coupled schemes' access to a step, in three parts: assemble the
     /// step from @p time to @p time + @p dt, (S + theta dt H) p^{n+1} = rhs,
@@ -195,16 +217,40 @@ namespace hfpd
   private:
     void
     make_constraints(const double time);
+    /// The fixed-stress terms of an assembly besides beta M in the matrix:
+    /// + beta M p^k on the right-hand side with p^k = *iterate (ghosted;
+    /// null: without the term), and M_beta (fixed_stress_mass) with the
+    /// matrix if mass.
+    struct FixedStressTerms
+    {
+      const TrilinosWrappers::MPI::Vector *iterate = nullptr;
+      bool                                 mass    = false;
+    };
+    /// assemble_step() with the choice of @p terms.
+    bool
+    prepare_step(const double                           time,
+                 const double                           dt,
+                 const DamagePermeabilityCoupling<dim> &coupling,
+                 const bool                             properties_changed,
+                 const FixedStressTerms                &terms);
     void
     assemble(const double                           time,
              const double                           dt,
              const DamagePermeabilityCoupling<dim> &coupling,
-             const bool                             with_matrix);
+             const bool                             with_matrix,
+             const FixedStressTerms                &terms);
     /// The fixed-stress storage beta of an element (0 without the split).
     double
     fixed_stress_storage(const ElementProperties &element) const;
+    /// Solve the assembled system from @p initial_guess (ghosted or owned)
+    /// into solution; returns the CG iterations.
     unsigned int
-    solve();
+    solve(const TrilinosWrappers::MPI::Vector &initial_guess);
+    /// solve(), with a NumericalError naming @p time if it does not
+    /// converge.
+    unsigned int
+    solve_step(const TrilinosWrappers::MPI::Vector &initial_guess,
+               const double                         time);
     StepReport
     balance(const double                           time,
             const double                           dt,
@@ -248,8 +294,18 @@ namespace hfpd
     double                                             matrix_dt    = -1;
     double                                             matrix_scale = 1;
     double fixed_stress_compliance = 0;
-    /// Ghosted p^k of the fixed-stress iteration during advance(), or null.
-    const TrilinosWrappers::MPI::Vector *fixed_stress_iterate = nullptr;
+    /// M_beta = sum over the cells of beta M_cell, divided by matrix_scale,
+    /// on a pattern without the constraints (the free rows see p^k on the
+    /// constrained DoFs too), for beta M p^k by one product per iteration.
+    /// Assembled with the matrix by begin_coupled_step() only.
+    TrilinosWrappers::SparseMatrix fixed_stress_mass;
+    /// Whether fixed_stress_mass belongs to the current matrix.
+    bool fixed_stress_mass_current = false;
+    /// The right-hand side of begin_coupled_step() (without beta M p^k),
+    /// divided by matrix_scale; owned scratch for p^k and the iterate's
+    /// right-hand side terms.
+    TrilinosWrappers::MPI::Vector coupled_rhs, iterate_owned, fixed_stress_rhs;
+    double                        coupled_step_end = 0; // its time + dt
     TimerOutput                                       *timer        = nullptr;
 
     FullMatrix<double>  mass, stiffness;    // unit-coefficient element matrices
