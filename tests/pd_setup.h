@@ -23,6 +23,17 @@ square_box(const double L, const double dx)
          "\nend\n";
 }
 
+/// .prm text of the 0.2 m plate (dx 0.02) with a crack from its right
+/// edge to the middle, 0.01 m off the node rows: broken bonds and free
+/// crack faces where the dilatation terms reach 2 delta.
+inline std::string
+cracked_plate()
+{
+  return square_box(0.2, 0.02) +
+         "subsection Cracks\n"
+         " set Initial cracks = 0.05, 0.11 : 0.2, 0.11\nend\n";
+}
+
 template <int dim>
 struct PdSetup
 {

@@ -19,9 +19,7 @@ main(int argc, char **argv)
 {
   Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
   std::ofstream                   &log = initlog();
-  PdSetup<2> setup(square_box(0.2, 0.02) +
-                   "subsection Cracks\n"
-                   " set Initial cracks = 0.05, 0.11 : 0.2, 0.11\nend\n"
+  PdSetup<2> setup(cracked_plate() +
                    "subsection Material\n set Young's modulus E = 1e8\n"
                    " set Poisson's ratio nu = 0.2\nend\n"
                    "subsection Solid boundary conditions\n"
