@@ -83,14 +83,31 @@ def features(name, s):
                     f"{p[k0]/1e6:.4f} MPa at the start, {p[-1]/1e6:.4f} MPa at the end"))
         jumps = [i for i in range(1, len(L)) if L[i] - L[i - 1] > 0.4]
         if name in ("case2", "case3"):
-            if jumps:
-                i = jumps[0]
-                dropped = min(p[i:i + 5]) < 0.9 * p[i - 1]
-                later = max(p[i:]) > min(p[i:i + 5])
+            # Meeting a natural crack (at |x| = 0.5 in both cases): the
+            # fracture zones merge (the cluster length jumps), or the tips
+            # come within 2 delta of the natural crack, where the bonds to
+            # it break and its transition zone connects the two without a
+            # merge of the fracture zones.
+            near = [i for i in range(k0, len(L)) if max(-xmin[i], xmax[i]) >= 0.5 - 6 * DX]
+            met = sorted(jumps[:1] + near[:1])
+            if met:
+                m = met[0]
+                how = "fracture zones merge" if jumps and m == jumps[0] else "tips within 2 delta"
+                # The sharpest 10-step drop from then on: the connection
+                # (the last bonds to the natural crack break) may come a
+                # few growth steps after the tips arrive.
+                def drop(k):
+                    return p[k - 1] - min(p[k:k + 10])
+                i = max(range(m, len(p)), key=lambda k: drop(k) / p[k - 1])
+                window = range(i, min(i + 10, len(p)))
+                j = min(window, key=lambda k: p[k])
+                dropped = p[j] < 0.9 * p[i - 1]
+                after = max(p[j + 1:]) if j + 1 < len(p) else p[j]
                 out.append(("sudden drop on meeting a natural crack", dropped,
-                            f"joined at t = {t[i]:.3f} s: p_inj {p[i-1]/1e6:.4f} -> {min(p[i:i+5])/1e6:.4f} MPa"))
-                out.append(("rise until new cracks start at its tips", later,
-                            f"max p_inj after joining {max(p[i:])/1e6:.4f} MPa"))
+                            f"met ({how}) at t = {t[m]:.3f} s; sharpest drop after it at t = {t[i]:.3f} s: "
+                            f"p_inj {p[i-1]/1e6:.4f} -> {p[j]/1e6:.4f} MPa by t = {t[j]:.3f} s"))
+                out.append(("rise until new cracks start at its tips", after > 1.05 * p[j],
+                            f"max p_inj after the drop {after/1e6:.4f} MPa"))
             else:
                 out.append(("sudden drop on meeting a natural crack", False,
                             "the crack does not reach a natural crack"))

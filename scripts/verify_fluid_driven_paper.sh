@@ -4,8 +4,10 @@
 # dt = 1 ms, 2,400 steps), each on RANKS ranks (default 2), one after the
 # other, with Output/Timing; then the figures and the table of checked
 # features: doc/figures/fluid_driven_paper_*.png,
-# doc/fluid_driven_paper_table.md. About 25-35 minutes per case on the
-# 2-core AMD EPYC VM (doc/benchmarks.md section 5).
+# doc/fluid_driven_paper_table.md. Ex. 6's runs (case 1 at another
+# injection rate) are named rate_Q, e.g. "rate_2e-3 rate_4e-3 rate_6e-3".
+# See doc/benchmarks.md section 5 for the wall time per run on the 2-core
+# AMD EPYC VM.
 # Usage (after scripts/hfpd.sh builds hfpd):
 #   bash scripts/verify_fluid_driven_paper.sh [CASES [RANKS]]   e.g. "1 2 3" 2
 set -euo pipefail
@@ -18,11 +20,20 @@ hfpd=${HFPD:-$PWD/build/hfpd}
 mkdir -p doc/figures "$results"
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 for c in $cases; do
-  sed -e "s|set Output directory = .*|set Output directory = $results/case$c|" \
-    "prm/natural_cracks_case$c.prm" > "$results/case$c.prm"
-  printf 'subsection Output\n  set Timing = true\nend\n' >> "$results/case$c.prm"
-  mpirun -np "$ranks" "$hfpd" "$results/case$c.prm" > "$results/case$c.log" 2>&1 ||
-    echo "case $c failed (see $results/case$c.log)"
+  case $c in
+    rate_*) # Ex. 6: case 1 at another injection rate, e.g. rate_2e-3
+      name=$c
+      sed -e "s|set Output directory = .*|set Output directory = $results/$name|" \
+        -e "s/set Rates  = 1e-3/set Rates  = ${c#rate_}/" \
+        prm/natural_cracks_case1.prm > "$results/$name.prm" ;;
+    *)
+      name=case$c
+      sed -e "s|set Output directory = .*|set Output directory = $results/$name|" \
+        "prm/natural_cracks_case$c.prm" > "$results/$name.prm" ;;
+  esac
+  printf 'subsection Output\n  set Timing = true\nend\n' >> "$results/$name.prm"
+  mpirun -np "$ranks" "$hfpd" "$results/$name.prm" > "$results/$name.log" 2>&1 ||
+    echo "$name failed (see $results/$name.log)"
 done
 /usr/bin/python3 scripts/plot_fluid_driven.py "$results" doc/figures doc/fluid_driven_paper_table.md \
   0.01 1.005 fluid_driven_paper \
