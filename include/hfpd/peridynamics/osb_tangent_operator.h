@@ -14,7 +14,7 @@ namespace hfpd
 
   /// K v = -F_int(v) for the linearised OSB force state, which is linear in
   /// u: one halo exchange and the two bond loops of a force evaluation
-  /// (about 3 ms per product at 40,804 nodes on 2 ranks), instead of a
+  /// (about 2.5 ms per product at 40,804 nodes on 2 ranks), instead of a
   /// product with the assembled 2-delta-wide tangent (about 226 entries per
   /// row in 2D at m = 3, five times the bytes). Like the assembled matrix,
   /// frozen components have zero columns and a diagonal row, here with the
