@@ -31,8 +31,20 @@ project(hfpd CXX)
 file(GLOB_RECURSE HFPD_LIB_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/source/*.cc)
 list(REMOVE_ITEM HFPD_LIB_SOURCES ${CMAKE_SOURCE_DIR}/source/main.cc)
 
+# MUMPS' C interface (SparseDirectMumps: the symmetric LDL^T of the
+# consolidation system). Debian: libmumps-dev, which deal.II's Trilinos and
+# PETSc already depend on.
+find_path(HFPD_MUMPS_INCLUDE dmumps_c.h)
+find_library(HFPD_DMUMPS dmumps)
+if(NOT HFPD_MUMPS_INCLUDE OR NOT HFPD_DMUMPS)
+  message(FATAL_ERROR "\n*** hfpd needs MUMPS (dmumps_c.h and libdmumps), not found. ***\n"
+    "On Debian 12: apt-get install libmumps-dev\n")
+endif()
+
 add_library(hfpd_lib SHARED ${HFPD_LIB_SOURCES})
 target_include_directories(hfpd_lib PUBLIC ${CMAKE_SOURCE_DIR}/include)
+target_include_directories(hfpd_lib SYSTEM PUBLIC ${HFPD_MUMPS_INCLUDE})
+target_link_libraries(hfpd_lib ${HFPD_DMUMPS})
 deal_ii_setup_target(hfpd_lib)
 
 add_executable(hfpd ${CMAKE_SOURCE_DIR}/source/main.cc)

@@ -365,6 +365,12 @@ namespace hfpd
     data_out.add_data_vector(aperture, "element_aperture");
     data_out.add_data_vector(rank, "mpi_rank");
     data_out.build_patches();
+    // zlib's fastest level: deal.II's default (best compression) spent
+    // 0.12 s of zlib per record on Ex. 1's 4221 nodes, a fifth of the
+    // whole run; the files are 10-20 % larger.
+    DataOutBase::VtkFlags vtk_flags;
+    vtk_flags.compression_level = DataOutBase::VtkFlags::best_speed;
+    data_out.set_flags(vtk_flags);
     // One .pvtu per output step and a .pvd time record beside it, for the
     // mesh fields and for the PD nodes alike.
     const auto write_record =
@@ -391,6 +397,7 @@ namespace hfpd
         if (quasi_static)
           solid->copy_displacement_to_particles(quasi_static->displacement());
         particles_out.build_patches(solid->particles(), names, kinds);
+        particles_out.set_flags(vtk_flags);
         write_record(particles_out, "pd_nodes", node_records);
       }
     ++vtu_counter;

@@ -1,8 +1,8 @@
 #include <deal.II/lac/solver_control.h>
-#include <deal.II/lac/trilinos_sparsity_pattern.h>
 
 #include <hfpd/coupled/monolithic_consolidation.h>
 #include <hfpd/errors.h>
+#include <hfpd/linear_algebra/trilinos_row.h>
 #include <hfpd/timer_section.h>
 
 #include <algorithm>
@@ -21,6 +21,10 @@ namespace hfpd
     , prm(prm)
     , biot(flow.dof_handler())
     , fe_pore_force(prm.solid.pore_pressure_force == "finite element")
+    , direct(solid.peridynamic_solid().communicator(),
+             fe_pore_force ?
+               SparseDirectMumps::Symmetry::symmetric_indefinite :
+               SparseDirectMumps::Symmetry::general)
   {
     const auto &nodes = flow.dof_handler().locally_owned_dofs();
     const auto  first = nodes.n_elements() ? nodes.nth_index_in_set(0) : 0;
@@ -31,47 +35,14 @@ namespace hfpd
     solid_row_scale = solid.force_state().b * std::pow(dx, dim) / (dx * dx);
   }
 
-  // Rows of node g: its dim solid rows couple to every unknown of the nodes
-  // within 2 delta (the tangent; the pore-pressure force reaches delta), its
-  // pressure row to the unknowns of the nodes that share a cell with it.
-  template <int dim>
-  void
-  MonolithicConsolidation<dim>::make_pattern()
-  {
-    const auto &pd     = solid.peridynamic_solid();
-    const auto &forces = solid.force_state();
-    const auto &A      = flow.step_matrix();
-    const auto &Qt     = biot.transpose();
-    TrilinosWrappers::SparsityPattern    pattern(owned, pd.communicator());
-    std::vector<std::int32_t>            columns, slot(pd.n_local_nodes(), -1);
-    std::vector<types::global_dof_index> row;
-    for (std::size_t i = 0; i < pd.n_owned_nodes(); ++i)
-      {
-        const auto g = pd.global_index[i];
-        forces.tangent_pattern(i, columns, slot);
-        row.clear();
-        for (const auto k : columns)
-          for (unsigned int c = 0; c <= dim; ++c)
-            row.push_back(block_index(pd.global_index[k], c));
-        std::sort(row.begin(), row.end());
-        for (unsigned int r = 0; r < dim; ++r)
-          pattern.add_entries(block_index(g, r), row.begin(), row.end(), true);
-
-        row.assign(1, block_index(g, dim));
-        for (auto entry = A.begin(g); entry != A.end(g); ++entry)
-          row.push_back(block_index(entry->column(), dim));
-        for (auto entry = Qt.begin(g); entry != Qt.end(g); ++entry)
-          row.push_back(
-            block_index(entry->column() / dim, entry->column() % dim));
-        std::sort(row.begin(), row.end());
-        row.erase(std::unique(row.begin(), row.end()), row.end());
-        pattern.add_entries(block_index(g, dim), row.begin(), row.end(), true);
-      }
-    pattern.compress();
-    jacobian.reinit(pattern);
-    has_pattern = true;
-  }
-
+  // The Jacobian in its symmetric form (with the finite element pore
+  // force): the solid rows divided by solid_row_scale s, the fluid rows
+  // multiplied by -step_scale/s, so that the u-p block is -Q/s in both:
+  //   [ K/s     -Q/s           ]
+  //   [ -Q^T/s  -(S + theta dt H)/s ].
+  // A frozen displacement or a prescribed pressure has an identity row and
+  // no column: its increment is zero (the trial state holds its value),
+  // so dropping its column changes nothing but the symmetry.
   template <int dim>
   void
   MonolithicConsolidation<dim>::assemble_jacobian()
@@ -84,16 +55,25 @@ namespace hfpd
     const auto  &Q           = biot.matrix();
     const auto  &constraints = flow.pressure_constraints();
     const double alpha       = prm.material.biot_coefficient;
-    jacobian                 = 0;
+    const double fluid_scale = -flow.step_scale() / solid_row_scale;
+    const bool   symmetric   = fe_pore_force;
+    jacobian.clear();
     std::vector<std::int32_t> columns, pore_columns,
       slot(pd.n_local_nodes(), -1);
     std::vector<double> blocks, pore;
-    std::vector<types::global_dof_index> cols;
-    std::vector<double>                  values;
-    const auto add_row = [&](const types::global_dof_index row) {
-      jacobian.add(row, cols, values, false);
-      cols.clear();
-      values.clear();
+    // Frozen displacements by global u DoF, for the Q^T columns (nodes
+    // that share a cell with an owned node: all are local PD nodes).
+    IndexSet frozen_dofs(dim * flow.dof_handler().n_dofs());
+    for (std::size_t k = 0; k < pd.n_local_nodes(); ++k)
+      for (unsigned int e = 0; e < dim; ++e)
+        if (frozen[dim * k + e])
+          frozen_dofs.add_index(dim * pd.global_index[k] + e);
+    frozen_dofs.compress();
+    const auto add = [&](const types::global_dof_index row,
+                         const types::global_dof_index column,
+                         const double                  value) {
+      if (!symmetric || column <= row)
+        jacobian.add(row, column, value);
     };
     for (std::size_t i = 0; i < pd.n_owned_nodes(); ++i)
       {
@@ -107,54 +87,48 @@ namespace hfpd
                                    pore);
         for (unsigned int r = 0; r < dim; ++r)
           {
+            const auto row = block_index(g, r);
             if (frozen[dim * i + r])
               {
-                cols.push_back(block_index(g, r));
-                values.push_back(1.);
-                add_row(block_index(g, r));
+                jacobian.add(row, row, 1.);
                 continue;
               }
             // K = -dF/du, and -G = -dF/dp = -alpha dF/d(alpha p).
             for (std::size_t c = 0; c < columns.size(); ++c)
               for (unsigned int e = 0; e < dim; ++e)
-                {
-                  cols.push_back(block_index(pd.global_index[columns[c]], e));
-                  values.push_back(blocks[dim * dim * c + r * dim + e] /
-                                   solid_row_scale);
-                }
+                if (!frozen[dim * columns[c] + e])
+                  add(row,
+                      block_index(pd.global_index[columns[c]], e),
+                      blocks[dim * dim * c + r * dim + e] / solid_row_scale);
             for (std::size_t c = 0; c < pore_columns.size(); ++c)
-              {
-                cols.push_back(
-                  block_index(pd.global_index[pore_columns[c]], dim));
-                values.push_back(-alpha * pore[dim * c + r] / solid_row_scale);
-              }
+              jacobian.add(row,
+                           block_index(pd.global_index[pore_columns[c]], dim),
+                           -alpha * pore[dim * c + r] / solid_row_scale);
             if (fe_pore_force)
-              for (auto entry = Q.begin(dim * g + r); entry != Q.end(dim * g + r);
-                   ++entry)
-                {
-                  cols.push_back(block_index(entry->column(), dim));
-                  values.push_back(-entry->value() / solid_row_scale);
-                }
-            add_row(block_index(g, r));
+              for_each_in_row(Q, dim * g + r, [&](const auto j, const double q) {
+                if (!constraints.is_constrained(j))
+                  add(row, block_index(j, dim), -q / solid_row_scale);
+              });
           }
         // The fluid row as DarcyFlow assembled it (a prescribed pressure's
-        // row is its diagonal alone), plus Q^T on the free rows; the
-        // coupling term is divided by the same factor as the fluid row.
-        for (auto entry = A.begin(g); entry != A.end(g); ++entry)
+        // row is its diagonal alone), plus Q^T on the free rows.
+        const auto row = block_index(g, dim);
+        if (constraints.is_constrained(g))
           {
-            cols.push_back(block_index(entry->column(), dim));
-            values.push_back(entry->value());
+            jacobian.add(row, row, 1.);
+            continue;
           }
-        if (!constraints.is_constrained(g))
-          for (auto entry = Qt.begin(g); entry != Qt.end(g); ++entry)
-            {
-              cols.push_back(
-                block_index(entry->column() / dim, entry->column() % dim));
-              values.push_back(entry->value() / flow.step_scale());
-            }
-        add_row(block_index(g, dim));
+        for_each_in_row(A, g, [&](const auto j, const double a) {
+          if (!constraints.is_constrained(j))
+            add(row, block_index(j, dim), fluid_scale * a);
+        });
+        for_each_in_row(Qt, g, [&](const auto j, const double q) {
+          if (!frozen_dofs.is_element(j))
+            add(row,
+                block_index(j / dim, j % dim),
+                fluid_scale * q / flow.step_scale());
+        });
       }
-    jacobian.compress(VectorOperation::add);
   }
 
   template <int dim>
@@ -182,8 +156,6 @@ namespace hfpd
         biot.assemble(coupling);
         biot_assembled = true;
       }
-    if (!has_pattern)
-      make_pattern();
     if (rebuilt || properties_changed || solid.tangent_changed)
       jacobian_current = false;
 
@@ -275,41 +247,23 @@ namespace hfpd
               assemble_jacobian();
             }
             const auto scope = section(solid.timer, "consolidation: factorise");
-            // MUMPS (multifrontal) factorises the wide PD rows about twice
-            // as fast as KLU and needs no refinement solve (measured on
-            // Ex. 1, doc/verification.md); KLU is the fallback where
-            // Trilinos was built without it.
-            for (const char *name : {"Amesos_Mumps", "Amesos_Klu"})
-              try
-                {
-                  direct = std::make_unique<TrilinosWrappers::SolverDirect>(
-                    direct_control,
-                    TrilinosWrappers::SolverDirect::AdditionalData(false,
-                                                                   name));
-                  direct->initialize(jacobian);
-                  break;
-                }
-              catch (const ExceptionBase &)
-                {
-                  direct.reset();
-                }
-            if (!direct)
-              throw NumericalError(where() + "no direct solver (Amesos MUMPS "
-                                             "or KLU) could factorise the u-p "
-                                             "system.");
+            direct.factorize(owned.size(), jacobian);
             jacobian_current = true;
           }
         for (std::size_t i = 0; i < pd.n_owned_nodes(); ++i)
           {
             const auto g = pd.global_index[i];
             for (unsigned int d = 0; d < dim; ++d)
-              b[block_index(g, d)] = r_u[dim * i + d] / solid_row_scale;
-            b[block_index(g, dim)] = r_p[g];
+              b[block_index(g, d)] = solid.frozen()[dim * i + d] ?
+                                       0. :
+                                       r_u[dim * i + d] / solid_row_scale;
+            b[block_index(g, dim)] =
+              -flow.step_scale() / solid_row_scale * r_p[g];
           }
         b.compress(VectorOperation::insert);
         {
           const auto scope = section(solid.timer, "consolidation: solve");
-          direct->solve(x, b);
+          direct.solve(x, b);
         }
         for (std::size_t i = 0; i < pd.n_owned_nodes(); ++i)
           {

@@ -27,20 +27,22 @@
 //
 // The unknowns are interleaved per node, (dim + 1) g + c (c < dim the
 // displacement components, c = dim the pressure), so each rank owns one
-// contiguous range. The system is not symmetric (Q_PD is not Q); it is
-// solved by a direct solver (Amesos KLU), factorised once while dt and the
-// bonds stay the same. Bonds do not break in consolidation scenes.
+// contiguous range. With the finite element pore force the system is
+// symmetric once the fluid rows are scaled by -step_scale (K is the
+// Hessian of the PD energy, and Q appears in both rows); it is factorised
+// as LDL^T by MUMPS (SparseDirectMumps). With the PD pore force (Q_PD is
+// not Q) it is not symmetric, and MUMPS factorises it as LU. Either way
+// the factorisation is kept while dt and the bonds stay the same. Bonds do
+// not break in consolidation scenes.
 #ifndef hfpd_monolithic_consolidation_h
 #define hfpd_monolithic_consolidation_h
 
 #include <deal.II/base/index_set.h>
-#include <deal.II/lac/solver_control.h>
-#include <deal.II/lac/trilinos_solver.h>
-#include <deal.II/lac/trilinos_sparse_matrix.h>
 #include <deal.II/lac/trilinos_vector.h>
 
 #include <hfpd/flow/biot_coupling_matrix.h>
 #include <hfpd/flow/darcy_flow.h>
+#include <hfpd/linear_algebra/sparse_direct_mumps.h>
 #include <hfpd/peridynamics/quasi_static_solver.h>
 
 #include <memory>
@@ -78,8 +80,6 @@ namespace hfpd
 
   private:
     void
-    make_pattern();
-    void
     assemble_jacobian();
     types::global_dof_index
     block_index(const types::global_dof_index node, const unsigned int c) const
@@ -95,14 +95,13 @@ namespace hfpd
     /// PD pore-pressure state.
     const bool fe_pore_force;
     IndexSet                                        owned;
-    TrilinosWrappers::SparseMatrix                  jacobian;
-    /// SolverDirect keeps a reference to its control for every solve.
-    SolverControl                                   direct_control;
-    std::unique_ptr<TrilinosWrappers::SolverDirect> direct;
+    /// This rank's rows of the Jacobian (the lower triangle when it is
+    /// symmetric), and their factorisation.
+    SparseDirectMumps::Entries jacobian;
+    SparseDirectMumps          direct;
     /// The solid rows are divided by this typical tangent diagonal, so that
     /// both halves of the system have entries of order one.
     double solid_row_scale  = 1;
-    bool   has_pattern      = false;
     bool   biot_assembled   = false;
     bool   jacobian_current = false;
   };
