@@ -8,8 +8,11 @@
 # injection rate) are named rate_Q, e.g. "rate_2e-3 rate_4e-3 rate_6e-3".
 # See doc/benchmarks.md section 5 for the wall time per run on the 2-core
 # AMD EPYC VM.
+# END=T stops every run at t = T s instead of the scenes' 2.4 s (Ex. 6's
+# initiation pressures need only the first few hundred steps).
 # Usage (after scripts/hfpd.sh builds hfpd):
 #   bash scripts/verify_fluid_driven_paper.sh [CASES [RANKS]]   e.g. "1 2 3" 2
+#   END=0.3 bash scripts/verify_fluid_driven_paper.sh "rate_2e-3 rate_4e-3 rate_6e-3" 2
 set -euo pipefail
 cd "$(dirname "$0")/.."
 source scripts/ensure_matplotlib.sh
@@ -32,6 +35,10 @@ for c in $cases; do
         "prm/natural_cracks_case$c.prm" > "$results/$name.prm" ;;
   esac
   printf 'subsection Output\n  set Timing = true\nend\n' >> "$results/$name.prm"
+  if [ -n "${END:-}" ]; then
+    printf 'subsection Time\n  set End time = %s\nend\nsubsection Output\n  set Sample times = 0.1, %s\nend\n' \
+      "$END" "$END" >> "$results/$name.prm"
+  fi
   mpirun -np "$ranks" "$hfpd" "$results/$name.prm" > "$results/$name.log" 2>&1 ||
     echo "$name failed (see $results/$name.log)"
 done

@@ -903,6 +903,12 @@ namespace hfpd
     record(step, time, 0., step_once(time, 0., step));
     properties_changed = false;
     write_vtu(0.);
+    if (!is_quiet())
+      pcout << "u-p system: " << consolidation->n_unknowns()
+            << " unknowns, MUMPS "
+            << (consolidation->is_symmetric() ? "LDL^T" : "LU") << ", "
+            << consolidation->factor_entries() << " entries in the factors"
+            << std::endl;
     while (time < end - tiny)
       {
         const double dt     = step_size(time, stops);

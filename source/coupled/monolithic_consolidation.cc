@@ -56,7 +56,7 @@ namespace hfpd
     const auto  &constraints = flow.pressure_constraints();
     const double alpha       = prm.material.biot_coefficient;
     const double fluid_scale = -flow.step_scale() / solid_row_scale;
-    const bool   symmetric   = fe_pore_force;
+    const bool   symmetric   = is_symmetric();
     jacobian.clear();
     std::vector<std::int32_t> columns, pore_columns,
       slot(pd.n_local_nodes(), -1);

@@ -4,6 +4,7 @@
 #include <hfpd/peridynamics/quasi_static_solver.h>
 #include <hfpd/timer_section.h>
 
+#include <algorithm>
 #include <cmath>
 
 namespace hfpd
@@ -206,7 +207,13 @@ namespace hfpd
 
     const std::size_t n_owned = solid.n_owned_nodes();
     external.assign(dim * n_owned, 0.);
-    forces.add_pore_pressure_force(alpha_p, external);
+    // A scene without the PD pore force (consolidation with the finite
+    // element one: alpha p = 0 everywhere) skips its bond loop. The force
+    // on an owned node reads only local (owned and halo) values.
+    if (std::any_of(alpha_p.begin(), alpha_p.end(), [](const double a) {
+          return a != 0;
+        }))
+      forces.add_pore_pressure_force(alpha_p, external);
     const Point<dim> &body = solid.scene_of().body_force;
     for (std::size_t i = 0; i < n_owned; ++i)
       for (unsigned int d = 0; d < dim; ++d)

@@ -78,6 +78,24 @@ namespace hfpd
             const bool                             properties_changed,
             const unsigned int                     step);
 
+    /// The size of the u-p system, whether it is factorised as LDL^T
+    /// (the finite element pore force) or LU, and the factors' entries.
+    types::global_dof_index
+    n_unknowns() const
+    {
+      return owned.size();
+    }
+    bool
+    is_symmetric() const
+    {
+      return fe_pore_force;
+    }
+    long long
+    factor_entries() const
+    {
+      return direct.factor_entries();
+    }
+
   private:
     void
     assemble_jacobian();
