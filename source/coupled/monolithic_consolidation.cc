@@ -2,6 +2,7 @@
 
 #include <hfpd/coupled/monolithic_consolidation.h>
 #include <hfpd/errors.h>
+#include <hfpd/linear_algebra/interleaved_numbering.h>
 #include <hfpd/linear_algebra/trilinos_row.h>
 #include <hfpd/timer_section.h>
 
@@ -22,14 +23,10 @@ namespace hfpd
     , biot(flow.dof_handler())
     , fe_pore_force(prm.solid.pore_pressure_force == "finite element")
     , direct(solid.peridynamic_solid().communicator(),
-             fe_pore_force ?
-               SparseDirectMumps::Symmetry::symmetric_indefinite :
-               SparseDirectMumps::Symmetry::general)
+             fe_pore_force ? SparseDirectMumps::Symmetry::symmetric_indefinite :
+                             SparseDirectMumps::Symmetry::general)
   {
-    const auto &nodes = flow.dof_handler().locally_owned_dofs();
-    const auto  first = nodes.n_elements() ? nodes.nth_index_in_set(0) : 0;
-    owned             = IndexSet((dim + 1) * nodes.size());
-    owned.add_range((dim + 1) * first, (dim + 1) * (first + nodes.n_elements()));
+    owned = interleaved_owned(flow.dof_handler().locally_owned_dofs(), dim + 1);
     // A typical diagonal entry of the tangent, as in NewtonAmgSolver.
     const double dx = solid.peridynamic_solid().scene_of().dx;
     solid_row_scale = solid.force_state().b * std::pow(dx, dim) / (dx * dx);
@@ -105,10 +102,11 @@ namespace hfpd
                            block_index(pd.global_index[pore_columns[c]], dim),
                            -alpha * pore[dim * c + r] / solid_row_scale);
             if (fe_pore_force)
-              for_each_in_row(Q, dim * g + r, [&](const auto j, const double q) {
-                if (!constraints.is_constrained(j))
-                  add(row, block_index(j, dim), -q / solid_row_scale);
-              });
+              for_each_in_row(
+                Q, dim * g + r, [&](const auto j, const double q) {
+                  if (!constraints.is_constrained(j))
+                    add(row, block_index(j, dim), -q / solid_row_scale);
+                });
           }
         // The fluid row as DarcyFlow assembled it (a prescribed pressure's
         // row is its diagonal alone), plus Q^T on the free rows.
@@ -166,15 +164,15 @@ namespace hfpd
     p = flow.old_pressure();
     constraints.distribute(p);
     TrilinosWrappers::MPI::Vector p_ghosted(flow.old_pressure());
-    p_ghosted = p;
-    std::vector<double>        &u     = solid.displacement();
-    const std::vector<double>   u_old = u;
+    p_ghosted                           = p;
+    std::vector<double>          &u     = solid.displacement();
+    const std::vector<double>     u_old = u;
     TrilinosWrappers::MPI::Vector du(biot.displacement_dofs(), comm),
       volume(nodes, comm), r_p(nodes, comm), b(owned, comm), x(owned, comm),
       pore_force(biot.displacement_dofs(), comm);
     std::vector<double> r_u;
-    const double        alpha     = prm.material.biot_coefficient;
-    const double        tolerance = prm.solid.residual_tolerance;
+    const double        alpha       = prm.material.biot_coefficient;
+    const double        tolerance   = prm.solid.residual_tolerance;
     double              reference_u = 0, reference_p = 0;
     Report              report;
     for (unsigned int iteration = 0;; ++iteration)
@@ -278,7 +276,7 @@ namespace hfpd
         ++report.iterations;
       }
     solid.tangent_changed = false;
-    report.flow = flow.complete_step(p, time, dt, coupling, &volume);
+    report.flow           = flow.complete_step(p, time, dt, coupling, &volume);
     report.flow.linear_iterations = report.iterations;
     return report;
   }

@@ -2,6 +2,7 @@
 
 #include <hfpd/flow/biot_coupling_matrix.h>
 #include <hfpd/flow/q1_element_matrices.h>
+#include <hfpd/linear_algebra/interleaved_numbering.h>
 
 namespace hfpd
 {
@@ -10,11 +11,7 @@ namespace hfpd
     const DoFHandler<dim> &pressure_dofs)
     : dofs(pressure_dofs)
   {
-    const auto &owned = dofs.locally_owned_dofs();
-    const auto  first = owned.n_elements() ? owned.nth_index_in_set(0) : 0;
-    owned_displacement = IndexSet(dim * owned.size());
-    owned_displacement.add_range(dim * first,
-                                 dim * (first + owned.n_elements()));
+    owned_displacement = interleaved_owned(dofs.locally_owned_dofs(), dim);
   }
 
   template <int dim>
@@ -29,8 +26,8 @@ namespace hfpd
   BiotCouplingMatrix<dim>::assemble(
     const DamagePermeabilityCoupling<dim> &coupling)
   {
-    const auto        &owned = dofs.locally_owned_dofs();
-    const unsigned int n     = dofs.get_fe().n_dofs_per_cell();
+    const auto                          &owned = dofs.locally_owned_dofs();
+    const unsigned int                   n = dofs.get_fe().n_dofs_per_cell();
     std::vector<types::global_dof_index> cell_dofs(n), columns(dim * n);
     const auto cells_around_owned_rows = [&](const auto &visit) {
       for (const auto &cell : dofs.active_cell_iterators())
@@ -88,8 +85,8 @@ namespace hfpd
     matrix_qt = 0;
     matrix_q  = 0;
     cells_around_owned_rows([&](const auto &cell) {
-      const auto        &unit = unit_matrices[cell->active_cell_index()];
-      const double       a    = alpha[cell->active_cell_index()];
+      const auto  &unit = unit_matrices[cell->active_cell_index()];
+      const double a    = alpha[cell->active_cell_index()];
       for (unsigned int i = 0; i < n; ++i)
         if (owned.is_element(cell_dofs[i]))
           for (unsigned int k = 0; k < dim * n; ++k)

@@ -113,11 +113,11 @@ namespace hfpd
     // Every rank must take part in the analysis when any rank's pattern
     // changed.
     same_pattern = Utilities::MPI::min(same_pattern ? 1 : 0, comm) == 1;
-    id.n       = static_cast<MUMPS_INT>(n);
-    id.nnz_loc = static_cast<MUMPS_INT8>(rows.size());
-    id.irn_loc = rows.data();
-    id.jcn_loc = columns.data();
-    id.a_loc   = entries.values.data();
+    id.n         = static_cast<MUMPS_INT>(n);
+    id.nnz_loc   = static_cast<MUMPS_INT8>(rows.size());
+    id.irn_loc   = rows.data();
+    id.jcn_loc   = columns.data();
+    id.a_loc     = entries.values.data();
     if (!same_pattern)
       {
         call(1, "analysis");
@@ -168,7 +168,8 @@ namespace hfpd
   SparseDirectMumps::factor_entries() const
   {
     // INFOG(29) is the exact count; INFOG(9) and (3) can overflow int.
-    return id.infog[28] >= 0 ? id.infog[28] :
-                               -1000000LL * static_cast<long long>(id.infog[28]);
+    return id.infog[28] >= 0 ?
+             id.infog[28] :
+             -1000000LL * static_cast<long long>(id.infog[28]);
   }
 } // namespace hfpd

@@ -1,3 +1,4 @@
+#include <hfpd/linear_algebra/interleaved_numbering.h>
 #include <hfpd/peridynamics/halo_exchange.h>
 
 namespace hfpd
@@ -5,8 +6,8 @@ namespace hfpd
   void
   HaloExchange::reinit(const IndexSet                             &owned_dofs,
                        const std::vector<types::global_dof_index> &index,
-                       const std::size_t                           n_owned_nodes,
-                       const MPI_Comm                              mpi_comm)
+                       const std::size_t n_owned_nodes,
+                       const MPI_Comm    mpi_comm)
   {
     owned        = owned_dofs;
     global_index = index;
@@ -24,12 +25,9 @@ namespace hfpd
       layouts.resize(c + 1);
     if (!layouts[c])
       {
-        auto    l = std::make_unique<Layout>();
-        IndexSet owned_c(c * owned.size());
-        if (owned.n_elements() > 0)
-          owned_c.add_range(c * owned.nth_index_in_set(0),
-                            c * (owned.nth_index_in_set(0) + owned.n_elements()));
-        IndexSet ghost_c(c * owned.size());
+        auto           l       = std::make_unique<Layout>();
+        const IndexSet owned_c = interleaved_owned(owned, c);
+        IndexSet       ghost_c(c * owned.size());
         std::vector<types::global_dof_index> ghosts;
         for (std::size_t i = n_owned; i < global_index.size(); ++i)
           for (unsigned int d = 0; d < c; ++d)
@@ -50,8 +48,7 @@ namespace hfpd
   }
 
   void
-  HaloExchange::update(std::vector<double> &values,
-                       const unsigned int   c) const
+  HaloExchange::update(std::vector<double> &values, const unsigned int c) const
   {
     // Every rank takes part: one without a halo may still send.
     if (Utilities::MPI::n_mpi_processes(comm) == 1)

@@ -1,19 +1,18 @@
 #include <deal.II/base/parallel.h>
 #include <deal.II/base/thread_local_storage.h>
-
 #include <deal.II/lac/solver_cg.h>
 #include <deal.II/lac/solver_control.h>
 #include <deal.II/lac/trilinos_sparsity_pattern.h>
 
 #include <hfpd/errors.h>
+#include <hfpd/linear_algebra/interleaved_numbering.h>
 #include <hfpd/peridynamics/newton_amg_solver.h>
 #include <hfpd/timer_section.h>
 
 #include <Teuchos_ParameterList.hpp>
-#include <ml_MultiLevelPreconditioner.h>
-
 #include <algorithm>
 #include <cmath>
+#include <ml_MultiLevelPreconditioner.h>
 
 namespace hfpd
 {
@@ -47,9 +46,7 @@ namespace hfpd
     const auto       &forces  = problem.force_state();
     const std::size_t n_owned = solid.n_owned_nodes();
     const auto       &owned   = solid.node_dof_handler().locally_owned_dofs();
-    const auto first = owned.n_elements() ? owned.nth_index_in_set(0) : 0;
-    owned_dofs       = IndexSet(dim * owned.size());
-    owned_dofs.add_range(dim * first, dim * (first + owned.n_elements()));
+    owned_dofs                = interleaved_owned(owned, dim);
     // No row lengths: each row is inserted once, so Epetra allocates it once
     // anyway (and the overload taking a vector of row lengths reads one entry
     // past its buffer in deal.II 9.4.1).
@@ -120,7 +117,7 @@ namespace hfpd
     const auto       &frozen  = problem.frozen();
     const std::size_t n_owned = solid.n_owned_nodes();
     const auto       &owned   = solid.node_dof_handler().locally_owned_dofs();
-    const auto first = owned.n_elements() ? owned.nth_index_in_set(0) : 0;
+    const auto        first   = first_owned(owned);
     // A typical diagonal entry, for the identity rows of nodes without
     // intact bonds: b V_i^2 / dx^2 times the family's weight.
     const double dx        = solid.scene_of().dx;
@@ -185,7 +182,8 @@ namespace hfpd
       256);
     if (matrix_free)
       {
-        TrilinosWrappers::MPI::Vector diagonal(owned_dofs, solid.communicator());
+        TrilinosWrappers::MPI::Vector diagonal(owned_dofs,
+                                               solid.communicator());
         for (const auto g : owned_dofs)
           diagonal[g] = matrix.diag_element(g);
         diagonal.compress(VectorOperation::insert);
@@ -200,13 +198,13 @@ namespace hfpd
   void
   NewtonAmgSolver<dim>::build_preconditioner()
   {
-    const auto       &solid   = problem.peridynamic_solid();
-    const std::size_t n_owned = solid.n_owned_nodes();
+    const auto        &solid   = problem.peridynamic_solid();
+    const std::size_t  n_owned = solid.n_owned_nodes();
     const unsigned int n_modes = (dim == 2 ? 3 : 6);
-    const std::size_t n_rows   = dim * n_owned;
+    const std::size_t  n_rows  = dim * n_owned;
     null_space.assign(n_modes * n_rows, 0.);
     const auto &owned = solid.node_dof_handler().locally_owned_dofs();
-    const auto  first = owned.n_elements() ? owned.nth_index_in_set(0) : 0;
+    const auto  first = first_owned(owned);
     Point<dim>  centre;
     for (unsigned int d = 0; d < dim; ++d)
       centre[d] = 0.5 * (solid.scene_of().lower_left[d] +
@@ -214,8 +212,8 @@ namespace hfpd
     for (std::size_t i = 0; i < n_owned; ++i)
       {
         // The row of node i in the matrix's local numbering.
-        const std::size_t row = dim * (solid.global_index[i] - first);
-        const Tensor<1, dim> x = solid.position[i] - centre;
+        const std::size_t    row = dim * (solid.global_index[i] - first);
+        const Tensor<1, dim> x   = solid.position[i] - centre;
         for (unsigned int d = 0; d < dim; ++d)
           null_space[d * n_rows + row + d] = 1;
         if (dim == 2)
@@ -260,10 +258,10 @@ namespace hfpd
                               const double         t,
                               const double         reduction)
   {
-    const auto       &solid   = problem.peridynamic_solid();
-    const std::size_t n_owned = solid.n_owned_nodes();
-    const double      tol     = problem.parameters().solid.residual_tolerance;
-    SolidSolveResult  result;
+    const auto         &solid   = problem.peridynamic_solid();
+    const std::size_t   n_owned = solid.n_owned_nodes();
+    const double        tol     = problem.parameters().solid.residual_tolerance;
+    SolidSolveResult    result;
     std::vector<double> r;
     result.residual = problem.residual(u, r);
     while (result.residual > tol * scale)
@@ -276,7 +274,8 @@ namespace hfpd
         if (problem.tangent_changed || !amg)
           {
             {
-              const auto scope = section(problem.timer, "solid: tangent assembly");
+              const auto scope =
+                section(problem.timer, "solid: tangent assembly");
               assemble();
             }
             const auto scope = section(problem.timer, "solid: AMG set-up");
@@ -314,18 +313,18 @@ namespace hfpd
           {
             if (!std::isfinite(control.last_value()))
               throw NumericalError(
-                "solid (Newton), step " + std::to_string(step) + ", t = " +
-                std::to_string(t) +
+                "solid (Newton), step " + std::to_string(step) +
+                ", t = " + std::to_string(t) +
                 ": the CG residual is not finite. Either the loads hold a "
                 "NaN or an overflow (a diverging coupled solution), or the "
                 "tangent is singular or indefinite after bonds broke (a "
                 "piece held through a mechanism, which the check for "
                 "detached fragments does not detect).");
             throw NumericalError(
-              "solid (Newton), step " + std::to_string(step) + ", t = " +
-              std::to_string(t) + ": CG did not reach |r| <= " +
-              std::to_string(0.1 * tol * scale) + " in " +
-              std::to_string(control.last_step()) +
+              "solid (Newton), step " + std::to_string(step) +
+              ", t = " + std::to_string(t) +
+              ": CG did not reach |r| <= " + std::to_string(0.1 * tol * scale) +
+              " in " + std::to_string(control.last_step()) +
               " iterations ('Solid/Maximum CG iterations'); last |r| = " +
               std::to_string(control.last_value()) + ".");
           }

@@ -1,3 +1,4 @@
+#include <hfpd/linear_algebra/interleaved_numbering.h>
 #include <hfpd/peridynamics/osb_tangent_operator.h>
 
 namespace hfpd
@@ -9,7 +10,7 @@ namespace hfpd
   {
     const auto &solid = problem.peridynamic_solid();
     const auto &owned = solid.node_dof_handler().locally_owned_dofs();
-    const auto  first = owned.n_elements() ? owned.nth_index_in_set(0) : 0;
+    const auto  first = first_owned(owned);
     row.resize(solid.n_owned_nodes());
     for (std::size_t i = 0; i < row.size(); ++i)
       row[i] = dim * (solid.global_index[i] - first);
@@ -51,7 +52,8 @@ namespace hfpd
       for (unsigned int d = 0; d < dim; ++d)
         {
           const std::size_t l = row[i] + d;
-          out[l] = frozen[dim * i + d] ? diagonal[l] * in[l] : -force[dim * i + d];
+          out[l] =
+            frozen[dim * i + d] ? diagonal[l] * in[l] : -force[dim * i + d];
         }
   }
 

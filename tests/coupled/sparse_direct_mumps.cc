@@ -10,10 +10,10 @@
 #include <hfpd/errors.h>
 #include <hfpd/linear_algebra/sparse_direct_mumps.h>
 
-#include "../tests.h"
-
 #include <cmath>
 #include <string>
+
+#include "../tests.h"
 
 using namespace dealii;
 using hfpd::SparseDirectMumps;
@@ -51,7 +51,7 @@ namespace
               const double       shift,
               const IndexSet    &owned)
   {
-    SparseDirectMumps::Entries entries;
+    SparseDirectMumps::Entries    entries;
     TrilinosWrappers::MPI::Vector b(owned, MPI_COMM_WORLD),
       x(owned, MPI_COMM_WORLD);
     for (const auto i : owned)
@@ -91,11 +91,14 @@ main(int argc, char **argv)
   // Same positions, new values: the analysis is kept.
   const double e2 = solve_error(ldlt, true, 1., owned);
   const double e3 = solve_error(lu, false, 0., owned);
-  log << "LDL^T from the lower triangle: max error " << (e1 < 1e-12 ? "< 1e-12" : "TOO LARGE")
-      << "; new values, same analysis: " << (e2 < 1e-12 ? "< 1e-12" : "TOO LARGE")
-      << "\nLU from all entries: max error " << (e3 < 1e-12 ? "< 1e-12" : "TOO LARGE")
-      << "\nLDL^T factor entries > 0: " << (ldlt.factor_entries() > 0 ? "yes" : "no")
-      << std::endl;
+  log << "LDL^T from the lower triangle: max error "
+      << (e1 < 1e-12 ? "< 1e-12" : "TOO LARGE")
+      << "; new values, same analysis: "
+      << (e2 < 1e-12 ? "< 1e-12" : "TOO LARGE")
+      << "\nLU from all entries: max error "
+      << (e3 < 1e-12 ? "< 1e-12" : "TOO LARGE")
+      << "\nLDL^T factor entries > 0: "
+      << (ldlt.factor_entries() > 0 ? "yes" : "no") << std::endl;
 
   // A zero row and column (unknown 3 coupled to nothing): singular.
   SparseDirectMumps          singular(MPI_COMM_WORLD,

@@ -105,14 +105,14 @@ namespace hfpd
       return (dim + 1) * node + c;
     }
 
-    DarcyFlow<dim>                                 &flow;
-    QuasiStaticSolver<dim>                         &solid;
-    const Parameters                               &prm;
-    BiotCouplingMatrix<dim>                         biot;
+    DarcyFlow<dim>         &flow;
+    QuasiStaticSolver<dim> &solid;
+    const Parameters       &prm;
+    BiotCouplingMatrix<dim> biot;
     /// 'Solid/Pore pressure force' = finite element: Q p instead of the
     /// PD pore-pressure state.
     const bool fe_pore_force;
-    IndexSet                                        owned;
+    IndexSet   owned;
     /// This rank's rows of the Jacobian (the lower triangle when it is
     /// symmetric), and their factorisation.
     SparseDirectMumps::Entries jacobian;

@@ -22,7 +22,6 @@
 
 #include <dmumps_c.h>
 #include <mpi.h>
-
 #include <string>
 #include <vector>
 

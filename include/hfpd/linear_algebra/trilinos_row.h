@@ -24,9 +24,9 @@ namespace hfpd
                   const dealii::types::global_dof_index         row,
                   const Visitor                                &visit)
   {
-    const Epetra_CrsMatrix &m     = matrix.trilinos_matrix();
-    const int               local = m.LRID(
-      static_cast<dealii::TrilinosWrappers::types::int_type>(row));
+    const Epetra_CrsMatrix &m = matrix.trilinos_matrix();
+    const int               local =
+      m.LRID(static_cast<dealii::TrilinosWrappers::types::int_type>(row));
     Assert(local >= 0, dealii::ExcMessage("row is not owned by this rank"));
     int     n       = 0;
     double *values  = nullptr;
