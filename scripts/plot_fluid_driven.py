@@ -7,7 +7,8 @@ hfpd output folder with statistics.csv and solution.pvd). Writes
 fluid_driven_pressure_cases.png (like Fig. 4_12), fluid_driven_pressure_rates.png
 (like Fig. 4_10), fluid_driven_initiation.png (like Fig. 4_11), one
 fluid_driven_fields_<run>.png per case (damage and pressure at the sample
-times, like Figs. 4_6-4_8) and the table of the features of physics.md
+times, like Figs. 4_6-4_8), fluid_driven_final_patterns_rates.png (damage at
+the last record of each Ex. 6 run) and the table of the features of physics.md
 section 4, each checked and reported as seen or not seen.
 """
 import csv
@@ -170,6 +171,23 @@ def plot_fields(name, times, out):
     plt.close(fig)
 
 
+def plot_final_patterns(runs, out):
+    """Node damage at each run's last record, side by side: the final crack
+    patterns of Ex. 6 (one panel per injection rate)."""
+    fig, axes = plt.subplots(1, len(runs), figsize=(4 * len(runs), 3.9), squeeze=False)
+    for c, (name, label) in enumerate(runs):
+        tt, path = records(results / name)[-1]
+        xs, ys, vs = read_record(path, "node_damage")
+        ax = axes[0][c]
+        m = ax.tricontourf(mtri.Triangulation(xs, ys), vs, levels=30, cmap="inferno")
+        fig.colorbar(m, ax=ax, label="damage", shrink=0.8)
+        ax.set_aspect("equal")
+        ax.set_title(f"{label}: damage at t = {tt:.2f} s", fontsize=9)
+    fig.tight_layout()
+    fig.savefig(out, dpi=90)
+    plt.close(fig)
+
+
 results, figures, table = Path(sys.argv[1]), Path(sys.argv[2]), Path(sys.argv[3])
 names = ["case1", "case2", "case3", "rate_2e-3", "rate_4e-3", "rate_6e-3"]
 stats = {n: read_stats(results / n) for n in names if (results / n / "statistics.csv").exists()}
@@ -191,6 +209,10 @@ if any(n.startswith("rate") for n in stats):
     fig.tight_layout()
     fig.savefig(figures / f"{PREFIX}_initiation.png", dpi=110)
     plt.close(fig)
+final = [(n, f"Q = {q:g}") for n, q in rates
+         if n in stats and (results / n / "solution.pvd").exists()]
+if any(n.startswith("rate") for n, _ in final):
+    plot_final_patterns(final, figures / f"{PREFIX}_final_patterns_rates.png")
 for n, times in [("case1", [0.1, 1.0, 2.4]), ("case2", [0.1, 1.2, 2.4]), ("case3", [0.1, 1.2, 2.4])]:
     if n in stats and (results / n / "solution.pvd").exists():
         plot_fields(n, times, figures / f"{PREFIX}_fields_{n}.png")
