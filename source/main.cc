@@ -10,6 +10,7 @@
 #include <hfpd/hydraulic_fracture_problem.h>
 #include <hfpd/parameters.h>
 
+#include <cstdlib>
 #include <iostream>
 #include <string>
 
@@ -28,6 +29,13 @@ int
 main(int argc, char **argv)
 {
   using namespace dealii;
+  // Started without mpirun, Open MPI's singleton start launches a helper
+  // daemon first, which costs 0.3-0.5 s of every run (a bare MPI_Init and
+  // MPI_Finalize: 0.8 s against 0.4 s isolated, measured here), a fifth of
+  // Ex. 1. hfpd never spawns processes, so an isolated singleton is all it
+  // needs. An explicit setting is kept; other MPI libraries ignore it.
+  if (!std::getenv("OMPI_COMM_WORLD_SIZE") && !std::getenv("PMIX_RANK"))
+    setenv("OMPI_MCA_ess_singleton_isolated", "1", 0);
   Utilities::MPI::MPI_InitFinalize mpi(argc, argv);
   const MPI_Comm                   comm = MPI_COMM_WORLD;
   const bool root = Utilities::MPI::this_mpi_process(comm) == 0;
