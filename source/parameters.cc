@@ -542,7 +542,10 @@ namespace hfpd
                       "1e-6",
                       Double(0),
                       "'fixed stress': stop when max |p^{k+1} - p^k| <= "
-                      "tolerance * max |p^{k+1} - p^n|.");
+                      "max(tolerance * max |p^{k+1} - p^n|, "
+                      "'Solid/Residual tolerance' * max |p^{k+1}|): the "
+                      "second term, the accuracy the solid is solved to, "
+                      "takes over near a steady state.");
     prm.declare_entry("Maximum coupling iterations",
                       "50",
                       Integer(1),

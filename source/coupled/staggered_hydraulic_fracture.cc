@@ -134,15 +134,27 @@ namespace hfpd
             }
             flow_iterations += flow.solve_coupled_iterate(p_k, volume);
             // The pressure change of this iteration against that of the step.
-            double change = 0, step_change = 0;
+            double change = 0, step_change = 0, p_max = 0;
             const auto &p_new = flow.pressure();
             for (const auto i : flow.dof_handler().locally_owned_dofs())
               {
                 change      = std::max(change, std::abs(p_new[i] - p_k[i]));
                 step_change = std::max(step_change, std::abs(p_new[i] - p_n[i]));
+                p_max       = std::max(p_max, std::abs(p_new[i]));
               }
             change      = Utilities::MPI::max(change, comm);
             step_change = Utilities::MPI::max(step_change, comm);
+            p_max       = Utilities::MPI::max(p_max, comm);
+            // Near a steady state the step's change tends to zero, and a
+            // criterion relative to it alone asks for more than the solid
+            // can give: it is solved to 'Solid/Residual tolerance' of its
+            // load, of which alpha p is part, so the iterates' pressure is
+            // not defined better than that fraction of |p|. (Ex. 6 at
+            // Q = 2e-3 stalled at t = 2.013 s with iteration changes of
+            // 0.03 Pa against a limit of 0.027 Pa, p = 0.26 MPa.)
+            const double limit =
+              std::max(prm.fluid_driven.tolerance * step_change,
+                       prm.solid.residual_tolerance * p_max);
             for (const auto i : owned_p)
               r[i] = p_new[i] - p_k[i];
             r.compress(VectorOperation::insert);
@@ -163,8 +175,7 @@ namespace hfpd
             flow.set_pressure(p_k);
             report.coupling_iterations = k + 1;
             report.pressure_change     = step_change > 0 ? change / step_change : 0;
-            const bool converged =
-              change <= prm.fluid_driven.tolerance * step_change;
+            const bool converged = change <= limit;
             solve_solid(time + dt, step, report, reduction, false);
             // Bonds break on a converged coupled state only: breaking on
             // the iterates made the result depend on the path of the
@@ -198,7 +209,8 @@ namespace hfpd
                   << " iterations max |p^{k+1} - p^k| = " << change
                   << " Pa, " << report.pressure_change
                   << " of the step's change (tolerance "
-                  << prm.fluid_driven.tolerance << "), solid |r|/|load| = "
+                  << prm.fluid_driven.tolerance << "; limit " << limit
+                  << " Pa), solid |r|/|load| = "
                   << report.solid.residual << " (tolerance "
                   << prm.solid.residual_tolerance
                   << "); raise 'Fluid driven/Maximum coupling iterations' "
