@@ -1,5 +1,3 @@
-#include <deal.II/lac/solver_control.h>
-
 #include <hfpd/coupled/monolithic_consolidation.h>
 #include <hfpd/errors.h>
 #include <hfpd/linear_algebra/interleaved_numbering.h>

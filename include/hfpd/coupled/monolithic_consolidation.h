@@ -45,8 +45,6 @@
 #include <hfpd/linear_algebra/sparse_direct_mumps.h>
 #include <hfpd/peridynamics/quasi_static_solver.h>
 
-#include <memory>
-
 namespace hfpd
 {
   using namespace dealii;
