@@ -250,9 +250,9 @@ namespace hfpd
           {
             const auto g = pd.global_index[i];
             for (unsigned int d = 0; d < dim; ++d)
-              b[block_index(g, d)] = solid.frozen()[dim * i + d] ?
-                                       0. :
-                                       r_u[dim * i + d] / solid_row_scale;
+              // residual() is 0 at frozen components, as their identity
+              // rows need.
+              b[block_index(g, d)] = r_u[dim * i + d] / solid_row_scale;
             b[block_index(g, dim)] =
               -flow.step_scale() / solid_row_scale * r_p[g];
           }

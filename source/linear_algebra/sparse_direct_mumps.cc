@@ -9,30 +9,28 @@ namespace hfpd
 {
   namespace
   {
+    // INFOG(1) < 0 because the work space MUMPS estimated in the analysis
+    // was too small (with 2x2 pivots it may need more).
+    bool
+    is_workspace_error(const int infog1)
+    {
+      return infog1 == -8 || infog1 == -9 || infog1 == -14 || infog1 == -15 ||
+             infog1 == -17 || infog1 == -20;
+    }
+
     // The few INFOG(1) values a user can act on (MUMPS user's guide,
     // section "Error diagnostics").
     std::string
     meaning(const int infog1)
     {
-      switch (infog1)
-        {
-          case -5:
-          case -13:
-            return "not enough memory";
-          case -6:
-          case -10:
-            return "the matrix is singular (a free body, a detached node, or "
-                   "a pressure no boundary condition fixes)";
-          case -8:
-          case -9:
-          case -14:
-          case -15:
-          case -17:
-          case -20:
-            return "MUMPS' work space was too small even after enlarging it";
-          default:
-            return "see the MUMPS user's guide";
-        }
+      if (infog1 == -5 || infog1 == -13)
+        return "not enough memory";
+      if (infog1 == -6 || infog1 == -10)
+        return "the matrix is singular (a free body, a detached node, or "
+               "a pressure no boundary condition fixes)";
+      if (is_workspace_error(infog1))
+        return "MUMPS' work space was too small even after enlarging it";
+      return "see the MUMPS user's guide";
     }
   } // namespace
 
@@ -78,9 +76,7 @@ namespace hfpd
         const int error = id.infog[0];
         if (error >= 0)
           return;
-        const bool space = error == -8 || error == -9 || error == -14 ||
-                           error == -15 || error == -17 || error == -20;
-        if (space && attempt < 4)
+        if (is_workspace_error(error) && attempt < 4)
           {
             id.icntl[13] = std::max(2 * id.icntl[13], 40);
             continue;

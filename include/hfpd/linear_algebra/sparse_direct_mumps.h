@@ -4,9 +4,9 @@
 // Why not Amesos_Mumps through TrilinosWrappers::SolverDirect: that path
 // always factorises as unsymmetric (LU). The consolidation system in its
 // work-conjugate form is symmetric indefinite, and MUMPS' LDL^T then
-// stores about a third of the LU's entries (5.3M against 14.9M on Ex. 1)
-// and factorises 3x faster; a factor that is read 100 times is worth
-// keeping small (doc/benchmarks.md section 4).
+// stores a quarter of the LU's entries (3.7M against 14.9M on Ex. 1); a
+// factor that is read 100 times is worth keeping small (doc/benchmarks.md
+// section 4).
 //
 // Each rank gives the entries of its own rows as (row, column, value)
 // with global 0-based indices (MUMPS' distributed assembled input);
