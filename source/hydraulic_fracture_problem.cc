@@ -813,6 +813,7 @@ namespace hfpd
                                         quasi_static->displacement(),
                                         time,
                                         p_crack(time),
+                                        quasi_static->critical_stretch(),
                                         verification);
             if (solid_report.bonds_broken > 0)
               sneddon->record_initiation(time,

@@ -162,6 +162,18 @@ namespace hfpd
                       "m-ratio delta/dx: the horizon delta = m dx. Families "
                       "hold every node within delta (28 neighbours at m = 3 "
                       "in 2D).");
+    prm.declare_entry(
+      "Volume correction",
+      "none",
+      Selection("none|partial volume"),
+      "How a neighbour's volume enters the bond sums. none: the whole "
+      "volume V_j of every node within delta (the paper's quadrature). "
+      "partial volume: V_j times the fraction of the node's cell (the "
+      "dx-box around it, clipped to the domain) that lies inside the "
+      "horizon ball, so that families reach delta + sqrt(dim) dx/2. At "
+      "m = 3 it lowers the patch-test errors from 0.4-1.6 % to 0.2-0.7 % in "
+      "2D and from 5-8 % to 0.02 % in 3D, for 1.6x (2D) and 2.1x (3D) the "
+      "bonds (doc/verification.md).");
     prm.leave_subsection();
   }
 
@@ -169,7 +181,8 @@ namespace hfpd
   PeridynamicParameters::parse(ParameterHandler &prm)
   {
     prm.enter_subsection("Peridynamics");
-    horizon_ratio = prm.get_double("Horizon ratio m");
+    horizon_ratio     = prm.get_double("Horizon ratio m");
+    volume_correction = prm.get("Volume correction");
     prm.leave_subsection();
   }
 

@@ -125,6 +125,9 @@ namespace hfpd
       throw InputError("entry 'Peridynamics/Horizon ratio m' = " +
                        to_string(prm.peridynamics.horizon_ratio) +
                        " gives a horizon smaller than dx; m must be >= 1.");
+    partial_volumes = prm.peridynamics.volume_correction == "partial volume";
+    family_radius =
+      horizon + (partial_volumes ? 0.5 * std::sqrt(double(dim)) * dx : 0.);
 
     if (!(prm.fracture.c1 < prm.fracture.c2))
       throw InputError("entries 'Fracture flow/Damage threshold c1' = " +

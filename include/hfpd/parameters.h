@@ -53,7 +53,9 @@ namespace hfpd
 
   struct PeridynamicParameters
   {
-    double horizon_ratio;
+    double      horizon_ratio;
+    std::string volume_correction; // "none" or "partial volume"
+
     static void
     declare(ParameterHandler &prm);
     void

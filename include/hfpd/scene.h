@@ -82,6 +82,13 @@ namespace hfpd
     double                        dx;
     std::array<unsigned int, dim> n_cells;
     double                        horizon;
+    /// Families hold the nodes within this distance: the horizon, or with
+    /// 'Peridynamics/Volume correction = partial volume' every node whose
+    /// cell reaches into the horizon ball (delta + sqrt(dim) dx/2).
+    double                        family_radius;
+    /// Whether neighbour volumes are scaled by their cell's fraction
+    /// inside the horizon ball.
+    bool                          partial_volumes = false;
     std::vector<LineSegment>      initial_cracks;
     std::vector<LineSegment>      natural_cracks;
     std::array<FlowSide, 2 * dim> flow_sides;

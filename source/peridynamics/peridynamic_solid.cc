@@ -3,6 +3,7 @@
 #include <deal.II/fe/fe_values.h>
 #include <deal.II/lac/trilinos_vector.h>
 
+#include <hfpd/peridynamics/partial_volume.h>
 #include <hfpd/peridynamics/peridynamic_solid.h>
 
 #include <cmath>
@@ -30,7 +31,7 @@ namespace hfpd
     compute_volumes();
     // Forces need u within delta of the owned nodes and the dilatation of
     // every family member, i.e. u within 2 delta; damage alone needs delta.
-    const double reach = (with_mechanics ? 2 : 1) * scene.horizon;
+    const double reach = (with_mechanics ? 2 : 1) * scene.family_radius;
     halo.build(position, global_index, volume, reach, comm);
     position.insert(position.end(), halo.position.begin(), halo.position.end());
     global_index.insert(global_index.end(),
@@ -121,11 +122,14 @@ namespace hfpd
   PeridynamicSolid<dim>::build_families(const bool with_halo_families)
   {
     const double delta = scene.horizon;
-    const double reach = delta * (1 + 1e-10); // nodes at exactly delta count
+    // Nodes at exactly the radius count.
+    const double reach = scene.family_radius * (1 + 1e-10);
     // Buckets a little wider than the reach: two nodes within reach then
     // always lie in the same or adjacent buckets, even where rounding puts a
-    // node at an exact multiple of delta on either side of a bucket edge.
-    const double          bucket = delta * (1 + 1e-6);
+    // node at an exact multiple of the radius on either side of a bucket
+    // edge.
+    const double          bucket = scene.family_radius * (1 + 1e-6);
+    PartialVolume<dim>    partial(scene.dx, delta);
     std::array<long, dim> n_buckets;
     for (unsigned int d = 0; d < dim; ++d)
       n_buckets[d] = static_cast<long>(
@@ -153,7 +157,8 @@ namespace hfpd
       for (std::size_t j = 0; j < position.size(); ++j)
         buckets[key_of(bucket_of(position[j]))].push_back(j);
     };
-    // Call visit(j, r) for every node j != i within delta of node i.
+    // Call visit(j, r) for every node j != i within the family radius of
+    // node i.
     const auto for_each_neighbour = [&](const std::size_t i, const auto &visit) {
       const auto            center = bucket_of(position[i]);
       std::array<long, dim> b;
@@ -220,10 +225,15 @@ namespace hfpd
     for (std::size_t i = 0; i < n_family; ++i)
       {
         for_each_neighbour(i, [&](const std::int32_t j, const double r) {
+          const double beta =
+            scene.partial_volumes ? partial.fraction(position[i], position[j]) :
+                                    1.;
+          if (beta == 0) // the cell lies outside the ball
+            return;
           bonds.neighbour.push_back(j);
           bonds.length.push_back(r);
           bonds.weighted_volume.push_back(std::exp(-r * r / (delta * delta)) *
-                                          volume[j]);
+                                          beta * volume[j]);
           // Decide the cut with the two ends in a fixed order, so that both
           // copies of a bond (on one rank or two) agree.
           const bool forward = global_index[i] < global_index[j];
@@ -291,6 +301,23 @@ namespace hfpd
   // and stays broken. The halo families are updated too: both copies of a
   // bond see the same u (the halo values equal the owner's), so they agree.
   template <int dim>
+  double
+  PeridynamicSolid<dim>::bond_stretch(const std::size_t          i,
+                                      const std::size_t          k,
+                                      const std::vector<double> &u) const
+  {
+    const std::size_t j         = bonds.neighbour[k];
+    double            deformed2 = 0;
+    for (unsigned int d = 0; d < dim; ++d)
+      {
+        const double y =
+          position[j][d] - position[i][d] + u[dim * j + d] - u[dim * i + d];
+        deformed2 += y * y;
+      }
+    return (std::sqrt(deformed2) - bonds.length[k]) / bonds.length[k];
+  }
+
+  template <int dim>
   types::global_dof_index
   PeridynamicSolid<dim>::break_bonds(const std::vector<double> &u,
                                      const double               s_c)
@@ -298,27 +325,37 @@ namespace hfpd
     std::size_t newly_broken = 0;
     for (std::size_t i = 0; i < n_family; ++i)
       for (auto k = bonds.offsets[i]; k < bonds.offsets[i + 1]; ++k)
-        {
-          if (bonds.broken[k])
-            continue;
-          const std::size_t j = bonds.neighbour[k];
-          double            deformed2 = 0;
-          for (unsigned int d = 0; d < dim; ++d)
-            {
-              const double y = position[j][d] - position[i][d] +
-                               u[dim * j + d] - u[dim * i + d];
-              deformed2 += y * y;
-            }
-          const double stretch =
-            (std::sqrt(deformed2) - bonds.length[k]) / bonds.length[k];
-          if (stretch > s_c)
-            {
-              bonds.broken[k] = 1;
-              newly_broken += (i < n_owned_nodes());
-            }
-        }
+        if (!bonds.broken[k] && bond_stretch(i, k, u) > s_c)
+          {
+            bonds.broken[k] = 1;
+            newly_broken += (i < n_owned_nodes());
+          }
     // Each bond is counted once from each end.
     return Utilities::MPI::sum<types::global_dof_index>(newly_broken, comm) / 2;
+  }
+
+  template <int dim>
+  std::pair<double, Point<dim>>
+  PeridynamicSolid<dim>::largest_intact_stretch(
+    const std::vector<double> &u) const
+  {
+    double     largest = -1e300;
+    Point<dim> where;
+    for (std::size_t i = 0; i < n_owned_nodes(); ++i)
+      for (auto k = bonds.offsets[i]; k < bonds.offsets[i + 1]; ++k)
+        if (!bonds.broken[k])
+          {
+            const double s = bond_stretch(i, k, u);
+            if (s > largest)
+              {
+                largest = s;
+                where   = position[i] + 0.5 * (position[bonds.neighbour[k]] -
+                                             position[i]);
+              }
+          }
+    const auto all = Utilities::MPI::min_max_avg(largest, comm);
+    return {all.max,
+            Utilities::MPI::broadcast(comm, where, all.max_index)};
   }
 
   template <int dim>

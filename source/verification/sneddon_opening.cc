@@ -66,6 +66,7 @@ namespace hfpd
                                       const std::vector<double>   &u,
                                       const double                 time,
                                       const double                 p,
+                                      const double                 s_c,
                                       CsvFile                     &csv)
   {
     // (x, z) -> u_y on the row above and below; gathered on every rank.
@@ -97,7 +98,20 @@ namespace hfpd
           (part[k + 1] > 0 ? rows[key].first : rows[key].second) = part[k + 2];
         }
     const double E = prm.material.youngs_modulus, nu = prm.material.poissons_ratio;
-    Check        check{time, p, 0., 0., sneddon_half_opening(0, p, l_c, E, nu)};
+    const auto [s_max, s_at] = solid.largest_intact_stretch(u);
+    Check      check{time,
+                p,
+                0.,
+                0.,
+                sneddon_half_opening(0, p, l_c, E, nu),
+                s_c,
+                s_max,
+                s_max > 0 ? p * s_c / s_max : 0.,
+                s_at};
+    csv.row("first_break_estimate",
+            centre_row(time,
+                       check.first_break_estimate,
+                       griffith_pressure(E, nu, prm.material.fracture_energy, l_c)));
     double       best_centre = 1e300;
     for (const auto &[key, ud] : rows)
       {
@@ -195,7 +209,14 @@ namespace hfpd
           << " (target <= " << prm.verification.tolerance << "): "
           << (c.max_relative_error <= prm.verification.tolerance ? "met" :
                                                                    "NOT met")
-          << std::endl;
+          << std::endl
+          << "    largest intact-bond stretch " << std::scientific
+          << std::setprecision(4) << c.largest_stretch << " at ("
+          << std::fixed << std::setprecision(4) << c.largest_stretch_at
+          << "); s_c = " << std::scientific << c.s_c
+          << ": with the load proportional to p_c the first bond breaks at "
+          << std::fixed << std::setprecision(3)
+          << c.first_break_estimate / 1e6 << " MPa" << std::endl;
     const double griffith =
       griffith_pressure(E, nu, prm.material.fracture_energy, l_c);
     if (initiation_time >= 0)

@@ -2,7 +2,9 @@
 // (1) a linear displacement field imposed on a boundary layer 2 delta
 // thick is reproduced by the free interior nodes to round-off; (2) a
 // uniform pore pressure with the same layer fixed leaves u = 0 to
-// round-off. In 2D with Newton-AMG and with ADR, and in 3D with Newton.
+// round-off. In 2D with Newton-AMG and with ADR, and in 3D with Newton;
+// in 2D with partial volumes too, whose families reach R = delta +
+// sqrt(2) dx/2, so that the layer must be 2 R thick.
 #include <deal.II/base/mpi.h>
 
 #include <hfpd/peridynamics/quasi_static_solver.h>
@@ -13,7 +15,9 @@ using namespace dealii;
 
 template <int dim>
 void
-check(std::ofstream &log, const std::string &solver)
+check(std::ofstream &log,
+      const std::string &solver,
+      const std::string &volume_correction = "none")
 {
   // 3D is smaller: its tangent couples about 900 nodes per row.
   const double      L     = dim == 2 ? 0.4 : 0.32;
@@ -43,13 +47,18 @@ check(std::ofstream &log, const std::string &solver)
     "subsection Material\n set Young's modulus E = 210e9\n"
     " set Poisson's ratio nu = 0.3\nend\n"
     "subsection Solid\n set Solver = " + solver +
-    "\n set Residual tolerance = 1e-12\n set Critical stretch s_c = 1\nend\n";
-  const double delta = 3 * 0.02;
+    "\n set Residual tolerance = 1e-12\n set Critical stretch s_c = 1\nend\n"
+    "subsection Peridynamics\n set Volume correction = " +
+    volume_correction + "\nend\n";
+  const bool   partial = volume_correction == "partial volume";
+  const double radius  = 3 * 0.02 + (partial ? 0.5 * std::sqrt(dim) * 0.02 : 0.);
+  const std::string name  = solver + (partial ? ", partial volume" : "");
+  const std::string layer = partial ? "2 R" : "2 delta";
   {
     PdSetup<dim> setup(common +
                        "subsection Solid boundary conditions\n"
                        " set Layer thickness = " +
-                       std::to_string(2 * delta) + "\n" + sides + "end\n");
+                       std::to_string(2 * radius) + "\n" + sides + "end\n");
     auto                        &solid = *setup.solid;
     hfpd::QuasiStaticSolver<dim> qs(solid, setup.prm);
     const auto                   report = qs.solve_without_breaking(0, 0.);
@@ -73,7 +82,8 @@ check(std::ofstream &log, const std::string &solver)
     worst  = Utilities::MPI::max(worst, MPI_COMM_WORLD);
     n_free = Utilities::MPI::sum(n_free, MPI_COMM_WORLD);
     const double rel = worst / (1e-3 * L);
-    log << std::defaultfloat << std::setprecision(6) << dim << "D " << solver << ": linear field on a 2 delta layer, "
+    log << std::defaultfloat << std::setprecision(6) << dim << "D " << name
+        << ": linear field on a " << layer << " layer, "
         << n_free << " free nodes, max |u - u_exact|/(1e-3 L) = "
         << std::scientific << std::setprecision(0)
         << (rel < 1e-9 ? 0. : rel) << std::defaultfloat
@@ -85,7 +95,7 @@ check(std::ofstream &log, const std::string &solver)
     PdSetup<dim> setup(common +
                        "subsection Solid boundary conditions\n"
                        " set Layer thickness = " +
-                       std::to_string(2 * delta) + "\n" + fixed_sides +
+                       std::to_string(2 * radius) + "\n" + fixed_sides +
                        "end\n");
     auto                        &solid = *setup.solid;
     hfpd::QuasiStaticSolver<dim> qs(solid, setup.prm);
@@ -97,8 +107,8 @@ check(std::ofstream &log, const std::string &solver)
     worst = Utilities::MPI::max(worst, MPI_COMM_WORLD);
     // Scale: the displacement p L/E that an unconfined body would see.
     const double rel = worst / (1e7 * L / 210e9);
-    log << dim << "D " << solver
-        << ": uniform alpha p = 10 MPa, 2 delta layer fixed: max |u|/(p L/E) = "
+    log << dim << "D " << name << ": uniform alpha p = 10 MPa, " << layer
+        << " layer fixed: max |u|/(p L/E) = "
         << std::scientific << std::setprecision(0) << (rel < 1e-9 ? 0. : rel)
         << std::defaultfloat << (rel < 1e-9 ? " (round-off: met)" : " (NOT met)")
         << std::endl;
@@ -112,5 +122,6 @@ main(int argc, char **argv)
   std::ofstream                   &log = initlog();
   check<2>(log, "newton amg");
   check<2>(log, "adr");
+  check<2>(log, "newton amg", "partial volume");
   check<3>(log, "newton amg");
 }

@@ -3,7 +3,8 @@
 // plane-strain (and 3D) Hooke's law, E = 210 GPa, nu = 0.3. Targets:
 // uniaxial within 1 %, pure shear within 2.5 %, isotropic to round-off.
 // Also: a rigid-body motion (translation and infinitesimal rotation) gives
-// zero force, and theta equals tr(eps) for an isotropic strain.
+// zero force, and theta equals tr(eps) for an isotropic strain. Each with
+// the paper's quadrature (whole volumes) and with partial volumes.
 #include <deal.II/base/mpi.h>
 
 #include <hfpd/peridynamics/osb_force_state.h>
@@ -14,14 +15,16 @@ using namespace dealii;
 
 template <int dim>
 void
-check(std::ofstream &log)
+check(std::ofstream &log, const std::string &volume_correction)
 {
   const std::string upper = dim == 2 ? "0.2, 0.2" : "0.2, 0.2, 0.2";
   const std::string lower = dim == 2 ? "0, 0" : "0, 0, 0";
   PdSetup<dim>      setup("set Dimension = " + std::to_string(dim) +
                      "\nsubsection Geometry\n set Lower left corner = " + lower +
                      "\n set Upper right corner = " + upper +
-                     "\n set Grid spacing dx = 0.02\nend\n");
+                     "\n set Grid spacing dx = 0.02\nend\n"
+                     "subsection Peridynamics\n set Volume correction = " +
+                     volume_correction + "\nend\n");
   const auto &solid = *setup.solid;
   hfpd::OsbForceState<dim> forces(solid, 210e9, 0.3);
   const double lambda = 210e9 * 0.3 / (1.3 * 0.4), mu = 210e9 / 2.6;
@@ -30,7 +33,8 @@ check(std::ofstream &log)
     centre[d] = 0.1;
   const long i = setup.owned_node_at(centre);
 
-  log << dim << "D, m = 3, interior node, family of "
+  log << dim << "D, m = 3, volume correction " << volume_correction
+      << ", interior node, family of "
       << (i >= 0 ? solid.families().family_size(i) : 0) << std::endl;
   const auto apply = [&](const SymmetricTensor<2, dim> &eps, const char *name) {
     std::vector<double> u(dim * solid.n_local_nodes()), theta;
@@ -115,6 +119,9 @@ main(int argc, char **argv)
 {
   Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
   std::ofstream                   &log = initlog();
-  check<2>(log);
-  check<3>(log);
+  for (const std::string correction : {"none", "partial volume"})
+    {
+      check<2>(log, correction);
+      check<3>(log, correction);
+    }
 }

@@ -45,6 +45,13 @@ namespace hfpd
     types::global_dof_index
     break_bonds(const std::vector<double> &u, const double s_c);
 
+    /// The largest stretch of an intact bond of the owned nodes under @p u,
+    /// and the bond's midpoint; the same on every rank. Before any bond
+    /// breaks and under a load proportional to a parameter, s_c over it is
+    /// the factor on that load at which the first bond breaks.
+    std::pair<double, Point<dim>>
+    largest_intact_stretch(const std::vector<double> &u) const;
+
     /// Copy the owned nodes' displacement into the particle properties.
     void
     copy_displacement_to_particles(const std::vector<double> &u);
@@ -128,6 +135,12 @@ namespace hfpd
     std::vector<double> damage;
 
   private:
+    /// (|xi + eta| - |xi|)/|xi| of bond k of node i under @p u.
+    double
+    bond_stretch(const std::size_t          i,
+                 const std::size_t          k,
+                 const std::vector<double> &u) const;
+
     void
     create_particles();
     void

@@ -45,12 +45,17 @@ namespace hfpd
     SneddonOpening(const Scene<dim> &scene, const Parameters &prm);
 
     /// Compare the opening under the crack pressure @p p at @p time with
-    /// Sneddon's; rows 'half_opening' into @p csv.
+    /// Sneddon's; rows 'half_opening' into @p csv. Also the largest stretch
+    /// of an intact bond: while nothing has broken and the load is
+    /// proportional to p (a sealed crack), the first bond breaks at
+    /// p s_c/s_max, the row 'first_break_estimate' (reference: Griffith's
+    /// pressure), whatever the time step.
     void
     record_opening(const PeridynamicSolid<dim> &solid,
                    const std::vector<double>   &u,
                    const double                 time,
                    const double                 p,
+                   const double                 s_c,
                    CsvFile                     &csv);
 
     /// The first step that breaks bonds: the row 'initiation_pressure'.
@@ -82,6 +87,8 @@ namespace hfpd
       double time, pressure;
       double max_relative_error; // max over |x| <= 0.8 l_c of |u/u_S - 1|
       double centre_opening, centre_reference;
+      double     s_c, largest_stretch, first_break_estimate;
+      Point<dim> largest_stretch_at;
     };
     const Scene<dim>   &scene;
     const Parameters   &prm;
