@@ -83,6 +83,11 @@ for n in 100 200 400; do
       echo "status = failed or killed (exit $?)" >> "$work/solve_${solver}_$n"
   done
 done
+# Newton with plain aggregation at 160k nodes, and the process's own
+# memory (libraries, MPI) from a 10^2 plate, which the per-node figures
+# carry as a fixed part.
+run "$work/solve_newton-plain_400" mpirun -np 1 $bench solve newton-plain 400
+run "$work/solve_base" mpirun -np 1 $bench solve newton 10
 elapsed=$(( $(date +%s) - start ))
 
 out=$(python3 - "$work" "$machine" "$(date -u +%Y-%m-%d)" "$elapsed" "$cap" "$code" <<'PY'
@@ -219,6 +224,19 @@ if "solve time" in nw:
     print(f"| <= 6 KB per node with the tangent (160k nodes) | {peak/1000:.1f} KB peak per node with "
           f"the tangent, {without/1000:.1f} KB without (ADR); tangent + AMG {solver_part/1000:.1f} KB "
           f"| {verdict(peak <= 6000)} |")
+    pl, base = read("solve_newton-plain_400"), read("solve_base")
+    if "peak memory MiB" in pl and "peak memory MiB" in base:
+        nodes = float(nw["nodes"])
+        b = float(base["peak memory MiB"]) * 1048576
+        print(f"| the same, plain aggregation (`Solid/Multigrid aggregation = plain`) | "
+              f"{float(pl['peak memory per node B'])/1000:.2f} KB peak per node, {pl['CG iterations']} CG iterations "
+              f"(smoothed: {nw['CG iterations']}), solve {float(pl['solve time']):.2f} s (smoothed: "
+              f"{float(nw['solve time']):.2f} s) | {verdict(float(pl['peak memory per node B']) <= 6000)} |")
+        print(f"| per node above the process's fixed {b/1048576:.0f} MiB (libraries, MPI; a 10^2 plate's peak) | "
+              f"smoothed {(float(nw['peak memory MiB'])*1048576 - b)/nodes/1000:.2f} KB, plain "
+              f"{(float(pl['peak memory MiB'])*1048576 - b)/nodes/1000:.2f} KB, ADR "
+              f"{(float(ad['peak memory MiB'])*1048576 - b)/nodes/1000:.2f} KB | "
+              f"{verdict((float(nw['peak memory MiB'])*1048576 - b)/nodes <= 6000)} |")
 PY
 )
 echo "$out"

@@ -4,7 +4,8 @@
 //                                          + internal force) on a box of
 //                                          N^DIM nodes, and a STREAM triad
 //   pd_solid_benchmark solve SOLVER N [CAP]  a 2D plate of N^2 nodes solved
-//                                          with SOLVER ('newton' or 'adr');
+//                                          with SOLVER ('newton', 'newton-plain'
+//                                          for plain aggregation, or 'adr');
 //                                          CAP [s] caps ADR's iterations
 //
 // Output is "key = value" lines from rank 0, which benchmarks/pd_solid.sh
@@ -216,7 +217,10 @@ namespace
   }
 
   void
-  solve(const std::string &solver, const unsigned int n, const double cap)
+  solve(const std::string &solver,
+        const std::string &aggregation,
+        const unsigned int n,
+        const double       cap)
   {
     const std::string text =
       box_prm(2, n) +
@@ -228,6 +232,7 @@ namespace
       " end\nend\n"
       "subsection Solid\n set Solver = " +
       solver +
+      "\n set Multigrid aggregation = " + aggregation +
       "\n set Critical stretch s_c = 1\n set Residual tolerance = 1e-6\nend\n";
     Timer        setup_timer;
     Setup<2>     setup(text);
@@ -338,9 +343,12 @@ main(int argc, char **argv)
         }
       if (mode == "solve" && (argc == 4 || argc == 5))
         {
-          const std::string solver =
-            std::string(argv[2]) == "adr" ? "adr" : "newton amg";
-          solve(solver, std::stoi(argv[3]), argc == 5 ? std::stod(argv[4]) : 0);
+          const std::string name   = argv[2];
+          const std::string solver = name == "adr" ? "adr" : "newton amg";
+          solve(solver,
+                name == "newton-plain" ? "plain" : "smoothed",
+                std::stoi(argv[3]),
+                argc == 5 ? std::stod(argv[4]) : 0);
           return 0;
         }
     }
@@ -351,6 +359,7 @@ main(int argc, char **argv)
     }
   if (root())
     std::cerr << "Usage: pd_solid_benchmark forces DIM N\n"
-                 "       pd_solid_benchmark solve newton|adr N [CAP_SECONDS]\n";
+                 "       pd_solid_benchmark solve newton|newton-plain|adr N "
+                 "[CAP_SECONDS]\n";
   return 1;
 }

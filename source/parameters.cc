@@ -169,9 +169,9 @@ namespace hfpd
       "How a neighbour's volume enters the bond sums. none: the whole "
       "volume V_j of every node within delta (the paper's quadrature). "
       "partial volume: V_j times the fraction of the node's cell (the "
-      "dx-box around it, clipped to the domain) that lies inside the "
-      "horizon ball, so that families reach delta + sqrt(dim) dx/2. At "
-      "m = 3 it lowers the patch-test errors from 0.4-1.6 % to 0.2-0.7 % in "
+      "dx-box centred on it) that lies inside the horizon ball, so that "
+      "families reach delta + sqrt(dim) dx/2. At "
+      "m = 3 it lowers the patch-test errors from 0.4-1.6 % to 0.2-0.8 % in "
       "2D and from 5-8 % to 0.02 % in 3D, for 1.6x (2D) and 2.1x (3D) the "
       "bonds (doc/verification.md).");
     prm.leave_subsection();
@@ -433,6 +433,15 @@ namespace hfpd
       "Trilinos matrix for both. Same solution to the CG tolerance; "
       "doc/benchmarks.md compares the two.");
     prm.declare_entry(
+      "Multigrid aggregation",
+      "smoothed",
+      Selection("smoothed|plain"),
+      "The prolongators of the solid's ML multigrid. 'smoothed': smoothed "
+      "aggregation (ML's default damping 4/3). 'plain': the tentative "
+      "prolongators alone (damping 0), which keeps the hierarchy smaller: "
+      "at 160k nodes in 2D 10 % less peak memory and half the set-up time, "
+      "for 1.8x the CG iterations (doc/benchmarks.md).");
+    prm.declare_entry(
       "Pore pressure force",
       "peridynamic",
       Selection("peridynamic|finite element"),
@@ -491,6 +500,7 @@ namespace hfpd
     body_force            = prm.get("Body force");
     solver                = prm.get("Solver");
     newton_operator       = prm.get("Newton operator");
+    multigrid_aggregation = prm.get("Multigrid aggregation");
     pore_pressure_force   = prm.get("Pore pressure force");
     residual_tolerance    = prm.get_double("Residual tolerance");
     max_newton_iterations = prm.get_integer("Maximum Newton iterations");
@@ -807,6 +817,18 @@ namespace hfpd
                       Double(0),
                       "Target for max |P - P_exact|/P0; the summary says "
                       "whether it is met.");
+    prm.declare_entry(
+      "Remote stress",
+      "",
+      Anything(),
+      "'sneddon' with a dry crack ('Pressure driven/Crack pressure' = 0): "
+      "the remote uniaxial stress sigma_yy(t) [Pa] that the solid boundary "
+      "conditions apply, a function of t. The opening, the first break and "
+      "the propagation are then reported at the load sigma instead of the "
+      "crack pressure: by superposition a crack under remote sigma opens "
+      "and grows as under the internal pressure p = sigma (Griffith's test "
+      "of the solid alone, prm/griffith_tension_mesh1.prm). Empty: the load "
+      "is the crack pressure.");
     prm.leave_subsection();
   }
 
@@ -815,6 +837,7 @@ namespace hfpd
   {
     prm.enter_subsection("Verification");
     exact_solution      = prm.get("Exact solution");
+    remote_stress       = prm.get("Remote stress");
     reference_pressure  = prm.get_double("Reference pressure P0");
     dimensionless_times = parse_doubles(prm.get("Dimensionless times T_d"));
     check_times         = parse_doubles(prm.get("Check times"));

@@ -218,6 +218,27 @@ namespace hfpd
                                       "Pressure driven/Crack pressure",
                                       "t",
                                       false);
+    if (!prm.verification.remote_stress.empty())
+      {
+        if (prm.verification.exact_solution != "sneddon")
+          throw InputError("entry 'Verification/Remote stress' is used by "
+                           "'Exact solution' = sneddon only (it is '" +
+                           prm.verification.exact_solution + "').");
+        remote_stress = make_function<1>(prm.verification.remote_stress,
+                                         "Verification/Remote stress",
+                                         "t",
+                                         false);
+        // The load measure is sigma alone: a crack pressure on top would
+        // make the comparison meaningless.
+        for (const double t : {0., 0.5 * prm.time.end_time, prm.time.end_time})
+          if (crack_pressure->value(Point<1>(t)) != 0)
+            throw InputError(
+              "entry 'Verification/Remote stress' needs a dry crack, but "
+              "'Pressure driven/Crack pressure' = '" +
+              prm.pressure_driven.crack_pressure + "' is " +
+              to_string(crack_pressure->value(Point<1>(t))) + " at t = " +
+              to_string(t) + "; set it to 0.");
+      }
     if (prm.solid.pore_pressure_force == "finite element" &&
         prm.scene.kind != "consolidation")
       throw InputError("entry 'Solid/Pore pressure force' = finite element is "

@@ -136,6 +136,7 @@ namespace hfpd
     std::string  body_force;
     std::string  solver;
     std::string  newton_operator;
+    std::string  multigrid_aggregation; // "smoothed" or "plain"
     std::string  pore_pressure_force;
     double       residual_tolerance;
     unsigned int max_newton_iterations;
@@ -232,6 +233,7 @@ namespace hfpd
     std::vector<double> check_times;
     unsigned int        n_points;
     double              tolerance;
+    std::string         remote_stress; // function of t; empty: crack pressure
     static void
     declare(ParameterHandler &prm);
     void

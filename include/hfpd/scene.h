@@ -100,6 +100,9 @@ namespace hfpd
     Point<dim> body_force;
     /// Pressure on the crack's fracture zone ('pressure driven'), of t.
     std::shared_ptr<FunctionParser<1>> crack_pressure;
+    /// The remote stress of a dry crack ('Verification/Remote stress'), of
+    /// t; null when the crack pressure is the load.
+    std::shared_ptr<FunctionParser<1>> remote_stress;
     std::vector<Source>           sources;
     std::vector<Point<dim>>       probes;
     std::vector<SampleLine>       sample_lines;

@@ -315,7 +315,11 @@ namespace hfpd
                           false,
                           false);
     unsigned int  iterations = 0;
-    if (prm.linear_solver.type == "direct")
+    if (rhs_norm == 0)
+      // Nothing drives the flow (a dry scene): p = 0 exactly. A Krylov
+      // solver would break down on the relative tolerance 0.
+      x = 0;
+    else if (prm.linear_solver.type == "direct")
       {
         if (!direct)
           {
@@ -384,6 +388,15 @@ namespace hfpd
                 << " relative); raise 'Linear solver/Maximum iterations' or "
                    "try 'Type = direct'";
         throw NumericalError(message.str());
+      }
+    catch (const ExceptionBase &e)
+      {
+        // AztecOO reports breakdowns (error codes) this way.
+        std::ostringstream info;
+        e.print_info(info);
+        throw NumericalError("the pressure solver (" + prm.linear_solver.type +
+                             ") failed at t = " + std::to_string(time) +
+                             " s: " + info.str());
       }
   }
 

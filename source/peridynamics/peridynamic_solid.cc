@@ -335,27 +335,41 @@ namespace hfpd
   }
 
   template <int dim>
-  std::pair<double, Point<dim>>
+  typename PeridynamicSolid<dim>::BondStretch
   PeridynamicSolid<dim>::largest_intact_stretch(
     const std::vector<double> &u) const
   {
-    double     largest = -1e300;
-    Point<dim> where;
+    BondStretch largest{-1e300, Point<dim>(), Point<dim>()};
     for (std::size_t i = 0; i < n_owned_nodes(); ++i)
       for (auto k = bonds.offsets[i]; k < bonds.offsets[i + 1]; ++k)
         if (!bonds.broken[k])
           {
             const double s = bond_stretch(i, k, u);
-            if (s > largest)
+            if (s > largest.stretch)
               {
-                largest = s;
-                where   = position[i] + 0.5 * (position[bonds.neighbour[k]] -
-                                             position[i]);
+                // The end with the smaller global index first, as from
+                // either end and on any partition.
+                const std::size_t j     = bonds.neighbour[k];
+                const bool        first = global_index[i] < global_index[j];
+                largest = {s, position[first ? i : j], position[first ? j : i]};
               }
           }
-    const auto all = Utilities::MPI::min_max_avg(largest, comm);
-    return {all.max,
-            Utilities::MPI::broadcast(comm, where, all.max_index)};
+    // The rank that holds the largest sends its bond's ends.
+    const auto          all = Utilities::MPI::min_max_avg(largest.stretch, comm);
+    std::vector<double> ends(2 * dim);
+    for (unsigned int d = 0; d < dim; ++d)
+      {
+        ends[d]       = largest.from[d];
+        ends[dim + d] = largest.to[d];
+      }
+    ends = Utilities::MPI::broadcast(comm, ends, all.max_index);
+    BondStretch result{all.max, Point<dim>(), Point<dim>()};
+    for (unsigned int d = 0; d < dim; ++d)
+      {
+        result.from[d] = ends[d];
+        result.to[d]   = ends[dim + d];
+      }
+    return result;
   }
 
   template <int dim>

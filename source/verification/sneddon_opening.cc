@@ -43,6 +43,8 @@ namespace hfpd
       throw InputError("entry 'Verification/Exact solution' = 'sneddon': the "
                        "first initial crack must be horizontal (y1 = y2).");
     l_c = 0.5 * crack.length();
+    // A dry crack under remote stress is compared at that stress.
+    load_name = prm.verification.remote_stress.empty() ? "p" : "sigma";
     x_c = 0.5 * (crack.a[0] + crack.b[0]);
     y_c = crack.a[1];
     // The node rows just above and below the crack line.
@@ -98,7 +100,17 @@ namespace hfpd
           (part[k + 1] > 0 ? rows[key].first : rows[key].second) = part[k + 2];
         }
     const double E = prm.material.youngs_modulus, nu = prm.material.poissons_ratio;
-    const auto [s_max, s_at] = solid.largest_intact_stretch(u);
+    const auto   largest = solid.largest_intact_stretch(u);
+    const double s_max   = largest.stretch;
+    // Under remote stress the two node rows also move apart by the
+    // uncracked body's strain eps_yy (y_above - y_below); the crack's own
+    // opening, which Sneddon's solution describes, is what remains.
+    // eps_yy = (1 - nu^2) sigma/E in plane strain with sigma_xx = 0, sigma/E
+    // in 3D uniaxial stress.
+    const double uniform =
+      load_name == "sigma" ?
+        0.5 * (dim == 2 ? 1 - nu * nu : 1.) * p / E * (y_above - y_below) :
+        0.;
     Check      check{time,
                 p,
                 0.,
@@ -107,7 +119,8 @@ namespace hfpd
                 s_c,
                 s_max,
                 s_max > 0 ? p * s_c / s_max : 0.,
-                s_at};
+                largest.from,
+                largest.to};
     csv.row("first_break_estimate",
             centre_row(time,
                        check.first_break_estimate,
@@ -116,7 +129,7 @@ namespace hfpd
     for (const auto &[key, ud] : rows)
       {
         const double x         = key * scene.dx;
-        const double computed  = 0.5 * (ud.first - ud.second);
+        const double computed  = 0.5 * (ud.first - ud.second) - uniform;
         const double reference = sneddon_half_opening(x - x_c, p, l_c, E, nu);
         csv.row("half_opening",
                 dim == 2 ?
@@ -198,9 +211,12 @@ namespace hfpd
     const double E = prm.material.youngs_modulus, nu = prm.material.poissons_ratio;
     out << "Verification: Sneddon opening and crack initiation (paper Ex. 3), "
         << "dx = " << scene.dx << " m, delta = " << scene.horizon
-        << " m, l_c = " << l_c << " m" << std::endl;
+        << " m, l_c = " << l_c << " m"
+        << (load_name == "sigma" ? ", dry crack under the remote stress sigma" :
+                                   "")
+        << std::endl;
     for (const auto &c : checks)
-      out << "  p = " << std::fixed << std::setprecision(3) << c.pressure / 1e6
+      out << "  " << load_name << " = " << std::fixed << std::setprecision(3) << c.pressure / 1e6
           << " MPa (t = " << std::setprecision(3) << c.time
           << " s): centre half opening " << std::scientific
           << std::setprecision(4) << c.centre_opening << " m, Sneddon "
@@ -211,16 +227,17 @@ namespace hfpd
                                                                    "NOT met")
           << std::endl
           << "    largest intact-bond stretch " << std::scientific
-          << std::setprecision(4) << c.largest_stretch << " at ("
-          << std::fixed << std::setprecision(4) << c.largest_stretch_at
-          << "); s_c = " << std::scientific << c.s_c
-          << ": with the load proportional to p_c the first bond breaks at "
+          << std::setprecision(4) << c.largest_stretch << ", bond ("
+          << std::fixed << std::setprecision(4) << c.largest_stretch_from
+          << ")-(" << c.largest_stretch_to << "); s_c = " << std::scientific << c.s_c
+          << ": with the load proportional to " << load_name
+          << " the first bond breaks at "
           << std::fixed << std::setprecision(3)
           << c.first_break_estimate / 1e6 << " MPa" << std::endl;
     const double griffith =
       griffith_pressure(E, nu, prm.material.fracture_energy, l_c);
     if (initiation_time >= 0)
-      out << "  initiation: p = " << std::fixed << std::setprecision(3)
+      out << "  initiation: " << load_name << " = " << std::fixed << std::setprecision(3)
           << initiation_pressure / 1e6 << " MPa (resolution "
           << initiation_resolution / 1e6 << " MPa) at t = "
           << std::setprecision(2) << initiation_time
@@ -231,7 +248,8 @@ namespace hfpd
           << std::fixed << std::setprecision(2) << griffith / 1e6 << " MPa)"
           << std::endl;
     if (propagation_time >= 0)
-      out << "  propagation (fracture zone beyond the notch): p = "
+      out << "  propagation (fracture zone beyond the notch): " << load_name
+          << " = "
           << std::setprecision(3) << propagation_pressure / 1e6
           << " MPa at t = " << std::setprecision(2) << propagation_time
           << " s; Griffith " << griffith / 1e6 << " MPa" << std::endl;

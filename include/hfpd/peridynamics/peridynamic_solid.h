@@ -45,11 +45,18 @@ namespace hfpd
     types::global_dof_index
     break_bonds(const std::vector<double> &u, const double s_c);
 
-    /// The largest stretch of an intact bond of the owned nodes under @p u,
-    /// and the bond's midpoint; the same on every rank. Before any bond
-    /// breaks and under a load proportional to a parameter, s_c over it is
-    /// the factor on that load at which the first bond breaks.
-    std::pair<double, Point<dim>>
+    /// A bond's stretch and its two ends.
+    struct BondStretch
+    {
+      double     stretch;
+      Point<dim> from, to;
+    };
+
+    /// The intact bond of the owned nodes with the largest stretch under
+    /// @p u; the same on every rank. Before any bond breaks and under a
+    /// load proportional to a parameter, s_c over its stretch is the factor
+    /// on that load at which the first bond breaks.
+    BondStretch
     largest_intact_stretch(const std::vector<double> &u) const;
 
     /// Copy the owned nodes' displacement into the particle properties.

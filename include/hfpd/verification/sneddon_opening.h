@@ -37,7 +37,8 @@ namespace hfpd
   /// The half opening is measured on the first initial crack, which must be
   /// straight and lie between two node rows (a horizontal crack between
   /// rows in this version): half the jump of the normal displacement
-  /// between the node rows just above and just below it, at each node x.
+  /// between the node rows just above and just below it, at each node x;
+  /// under a remote stress less the uncracked body's share of that jump.
   template <int dim>
   class SneddonOpening
   {
@@ -88,12 +89,13 @@ namespace hfpd
       double max_relative_error; // max over |x| <= 0.8 l_c of |u/u_S - 1|
       double centre_opening, centre_reference;
       double     s_c, largest_stretch, first_break_estimate;
-      Point<dim> largest_stretch_at;
+      Point<dim> largest_stretch_from, largest_stretch_to;
     };
     const Scene<dim>   &scene;
     const Parameters   &prm;
     LineSegment         crack;
     double              l_c, x_c, y_c, y_above, y_below;
+    std::string         load_name; // "p" (crack pressure) or "sigma" (remote)
     std::vector<Check>  checks;
     double              initiation_time = -1, initiation_pressure = 0,
            initiation_resolution = 0;
