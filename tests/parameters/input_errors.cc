@@ -86,6 +86,19 @@ main(int argc, char **argv)
   try_input(log,
             "aperture from bonds in a flow-only scene",
             "subsection Fracture flow\n set Aperture model = from bonds\nend\n");
+  try_input(log,
+            "remote stress without the Sneddon check",
+            "subsection Verification\n set Remote stress = 1e6*t\nend\n");
+  try_input(log,
+            "remote stress on a pressurised crack",
+            "subsection Scene\n set Kind = pressure driven\nend\n"
+            "subsection Cracks\n set Initial cracks = 0.2, 0.505 : 0.8, "
+            "0.505\nend\n"
+            "subsection Pressure driven\n set Crack pressure = 1e6*t\nend\n"
+            "subsection Solid boundary conditions\n subsection Left\n"
+            "  set Type = fixed\n end\nend\n"
+            "subsection Verification\n set Exact solution = sneddon\n"
+            " set Remote stress = 1e6*t\nend\n");
   try_input(
     log,
     "a valid scene",
