@@ -37,7 +37,10 @@ namespace hfpd
     m.assign(solid.n_family_nodes(), 0.);
     for (std::size_t i = 0; i < m.size(); ++i)
       for (auto k = bonds.offsets[i]; k < bonds.offsets[i + 1]; ++k)
-        m[i] += bonds.weighted_volume[k] * bonds.length[k] * bonds.length[k];
+        {
+          const double length = solid.bond_length(i, k);
+          m[i] += bonds.weighted_volume[k] * length * length;
+        }
     inv_m.resize(m.size());
     for (std::size_t i = 0; i < m.size(); ++i)
       inv_m[i] = m[i] > 0 ? 1. / m[i] : 0.;
@@ -51,13 +54,15 @@ namespace hfpd
     const auto &bonds = solid.families();
     intact_weight.resize(bonds.n_bonds());
     intact_pair_weight.resize(bonds.n_bonds());
-    for (std::size_t k = 0; k < bonds.n_bonds(); ++k)
-      {
-        const double intact = bonds.broken[k] ? 0. : 1.;
-        intact_weight[k]    = intact * bonds.weighted_volume[k];
-        intact_pair_weight[k] =
-          intact * bonds.weighted_volume[k] / (bonds.length[k] * bonds.length[k]);
-      }
+    for (std::size_t i = 0; i < bonds.n_nodes(); ++i)
+      for (auto k = bonds.offsets[i]; k < bonds.offsets[i + 1]; ++k)
+        {
+          const double intact = bonds.broken[k] ? 0. : 1.;
+          const double length = solid.bond_length(i, k);
+          intact_weight[k]    = intact * bonds.weighted_volume[k];
+          intact_pair_weight[k] =
+            intact * bonds.weighted_volume[k] / (length * length);
+        }
   }
 
   // The bond loops stream through the CSR arrays in node order; the

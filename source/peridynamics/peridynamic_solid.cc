@@ -231,7 +231,6 @@ namespace hfpd
           if (beta == 0) // the cell lies outside the ball
             return;
           bonds.neighbour.push_back(j);
-          bonds.length.push_back(r);
           bonds.weighted_volume.push_back(std::exp(-r * r / (delta * delta)) *
                                           beta * volume[j]);
           // Decide the cut with the two ends in a fixed order, so that both
@@ -262,7 +261,6 @@ namespace hfpd
             array[begin + k] = slice[order[k] - begin];
         };
         permute_slice(bonds.neighbour);
-        permute_slice(bonds.length);
         permute_slice(bonds.weighted_volume);
         permute_slice(bonds.broken);
         bonds.offsets.push_back(end);
@@ -314,7 +312,8 @@ namespace hfpd
           position[j][d] - position[i][d] + u[dim * j + d] - u[dim * i + d];
         deformed2 += y * y;
       }
-    return (std::sqrt(deformed2) - bonds.length[k]) / bonds.length[k];
+    const double length = bond_length(i, k);
+    return (std::sqrt(deformed2) - length) / length;
   }
 
   template <int dim>

@@ -46,7 +46,7 @@ main(int argc, char **argv)
   for (std::size_t a = 0; a < m.size(); ++a)
     for (auto k = bonds.offsets[a]; k < bonds.offsets[a + 1]; ++k)
       {
-        const double r = bonds.length[k];
+        const double r = solid.bond_length(a, k);
         m[a] += bonds.weighted_volume[k] * r * r;
         th[a] += 2 * bonds.weighted_volume[k] * r *
                  extension(a, bonds.neighbour[k]);
@@ -63,7 +63,7 @@ main(int argc, char **argv)
   for (auto k = bonds.offsets[i]; k < bonds.offsets[i + 1]; ++k)
     {
       const std::size_t b  = bonds.neighbour[k];
-      const double      r  = bonds.length[k];
+      const double      r  = solid.bond_length(i, k);
       Tensor<1, 2>      xi = solid.position[b] - solid.position[i];
       hand += (t(i, b, r) + t(b, i, r)) * (xi / r) * solid.volume[b];
     }

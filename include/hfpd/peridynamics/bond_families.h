@@ -10,12 +10,13 @@ namespace hfpd
   /// Full, two-sided families of the locally owned nodes, built once in the
   /// reference configuration. Node i's bonds are [offsets[i], offsets[i+1]).
   /// Structure of arrays in spatial (cell) order: the bond loops stream
-  /// through them (random node order is about 8x slower).
+  /// through them (random node order is about 8x slower). The reference
+  /// length |xi| is not stored (8 B per bond): the few loops that need it
+  /// take it from the nodes' positions (PeridynamicSolid::bond_length).
   struct BondFamilies
   {
     std::vector<std::uint64_t> offsets;         // n_owned + 1
     std::vector<std::int32_t>  neighbour;       // local index: owned, then halo
-    std::vector<double>        length;          // |xi| in the reference state
     std::vector<double>        weighted_volume; // w(|xi|) V_j
     std::vector<std::uint8_t>  broken;          // 1 once the bond has failed
 

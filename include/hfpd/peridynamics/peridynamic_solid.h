@@ -45,6 +45,13 @@ namespace hfpd
     types::global_dof_index
     break_bonds(const std::vector<double> &u, const double s_c);
 
+    /// |xi| of bond k of local node i in the reference state.
+    double
+    bond_length(const std::size_t i, const std::size_t k) const
+    {
+      return position[i].distance(position[bonds.neighbour[k]]);
+    }
+
     /// A bond's stretch and its two ends.
     struct BondStretch
     {
