@@ -813,6 +813,14 @@ namespace hfpd
         record_samples(time);
         if (sneddon)
           {
+            // Initiation first: a check in the step that breaks the first
+            // bonds then knows that its stretch is no longer a first-break
+            // estimate.
+            if (solid_report.bonds_broken > 0)
+              sneddon->record_initiation(time,
+                                         load(time),
+                                         load(time) - load(time - dt),
+                                         verification);
             for (const double t : prm.verification.check_times)
               if (std::abs(t - time) <= tiny)
                 sneddon->record_opening(*solid,
@@ -821,11 +829,6 @@ namespace hfpd
                                         load(time),
                                         quasi_static->critical_stretch(),
                                         verification);
-            if (solid_report.bonds_broken > 0)
-              sneddon->record_initiation(time,
-                                         load(time),
-                                         load(time) - load(time - dt),
-                                         verification);
             if (extent.first < notch_extent.first - 0.5 * scene.dx ||
                 extent.second > notch_extent.second + 0.5 * scene.dx)
               sneddon->record_propagation(time, load(time), verification);

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <iomanip>
 #include <map>
+#include <sstream>
 
 namespace hfpd
 {
@@ -121,10 +122,14 @@ namespace hfpd
                 s_max > 0 ? p * s_c / s_max : 0.,
                 largest.from,
                 largest.to};
-    csv.row("first_break_estimate",
-            centre_row(time,
-                       check.first_break_estimate,
-                       griffith_pressure(E, nu, prm.material.fracture_energy, l_c)));
+    // Once bonds have broken the response is no longer linear in the load.
+    if (initiation_time >= 0)
+      check.first_break_estimate = 0;
+    else
+      csv.row("first_break_estimate",
+              centre_row(time,
+                         check.first_break_estimate,
+                         griffith_pressure(E, nu, prm.material.fracture_energy, l_c)));
     double       best_centre = 1e300;
     for (const auto &[key, ud] : rows)
       {
@@ -209,6 +214,11 @@ namespace hfpd
   SneddonOpening<dim>::print_summary(ConditionalOStream &out) const
   {
     const double E = prm.material.youngs_modulus, nu = prm.material.poissons_ratio;
+    const auto   in_mpa = [](const double v) {
+      std::ostringstream s;
+      s << std::fixed << std::setprecision(3) << v / 1e6;
+      return s.str();
+    };
     out << "Verification: Sneddon opening and crack initiation (paper Ex. 3), "
         << "dx = " << scene.dx << " m, delta = " << scene.horizon
         << " m, l_c = " << l_c << " m"
@@ -230,10 +240,13 @@ namespace hfpd
           << std::setprecision(4) << c.largest_stretch << ", bond ("
           << std::fixed << std::setprecision(4) << c.largest_stretch_from
           << ")-(" << c.largest_stretch_to << "); s_c = " << std::scientific << c.s_c
-          << ": with the load proportional to " << load_name
-          << " the first bond breaks at "
-          << std::fixed << std::setprecision(3)
-          << c.first_break_estimate / 1e6 << " MPa" << std::endl;
+          << ": "
+          << (c.first_break_estimate > 0 ?
+                "with the load proportional to " + load_name +
+                  " the first bond breaks at " +
+                  in_mpa(c.first_break_estimate) + " MPa" :
+                std::string("bonds have broken by then: no first-break estimate"))
+          << std::endl;
     const double griffith =
       griffith_pressure(E, nu, prm.material.fracture_energy, l_c);
     if (initiation_time >= 0)
