@@ -440,7 +440,8 @@ namespace hfpd
       "aggregation (ML's default damping 4/3). 'plain': the tentative "
       "prolongators alone (damping 0), which keeps the hierarchy smaller: "
       "at 160k nodes in 2D 10 % less peak memory and half the set-up time, "
-      "for 1.8x the CG iterations (doc/benchmarks.md).");
+      "for 1.8x the CG iterations; slower on coupled scenes, whose inexact "
+      "solves need more iterations (doc/benchmarks.md).");
     prm.declare_entry(
       "Pore pressure force",
       "peridynamic",
