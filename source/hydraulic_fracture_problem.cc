@@ -734,12 +734,6 @@ namespace hfpd
     const auto p_crack = [&](const double t) {
       return scene.crack_pressure->value(Point<1>(t));
     };
-    // What the Sneddon check calls the load: the crack pressure, or the
-    // remote stress of a dry crack.
-    const auto load = [&](const double t) {
-      return scene.remote_stress ? scene.remote_stress->value(Point<1>(t)) :
-                                   p_crack(t);
-    };
     double       time = 0;
     unsigned int step = 0;
     // The notch: its fracture zone and the initial cracks' ends; a
@@ -818,20 +812,20 @@ namespace hfpd
             // estimate.
             if (solid_report.bonds_broken > 0)
               sneddon->record_initiation(time,
-                                         load(time),
-                                         load(time) - load(time - dt),
+                                         sneddon->load(time),
+                                         sneddon->load(time) - sneddon->load(time - dt),
                                          verification);
             for (const double t : prm.verification.check_times)
               if (std::abs(t - time) <= tiny)
                 sneddon->record_opening(*solid,
                                         quasi_static->displacement(),
                                         time,
-                                        load(time),
+                                        sneddon->load(time),
                                         quasi_static->critical_stretch(),
                                         verification);
             if (extent.first < notch_extent.first - 0.5 * scene.dx ||
                 extent.second > notch_extent.second + 0.5 * scene.dx)
-              sneddon->record_propagation(time, load(time), verification);
+              sneddon->record_propagation(time, sneddon->load(time), verification);
           }
         const bool last         = time >= end - tiny;
         const bool sample       = is_sample_time(time);

@@ -45,7 +45,8 @@ namespace hfpd
                        "first initial crack must be horizontal (y1 = y2).");
     l_c = 0.5 * crack.length();
     // A dry crack under remote stress is compared at that stress.
-    load_name = prm.verification.remote_stress.empty() ? "p" : "sigma";
+    remote    = scene.remote_stress != nullptr;
+    load_name = remote ? "sigma" : "p";
     x_c = 0.5 * (crack.a[0] + crack.b[0]);
     y_c = crack.a[1];
     // The node rows just above and below the crack line.
@@ -109,7 +110,7 @@ namespace hfpd
     // eps_yy = (1 - nu^2) sigma/E in plane strain with sigma_xx = 0, sigma/E
     // in 3D uniaxial stress.
     const double uniform =
-      load_name == "sigma" ?
+      remote ?
         0.5 * (dim == 2 ? 1 - nu * nu : 1.) * p / E * (y_above - y_below) :
         0.;
     Check      check{time,
@@ -153,6 +154,14 @@ namespace hfpd
           }
       }
     checks.push_back(check);
+  }
+
+  template <int dim>
+  double
+  SneddonOpening<dim>::load(const double t) const
+  {
+    return (remote ? scene.remote_stress : scene.crack_pressure)
+      ->value(Point<1>(t));
   }
 
   template <int dim>
@@ -222,8 +231,7 @@ namespace hfpd
     out << "Verification: Sneddon opening and crack initiation (paper Ex. 3), "
         << "dx = " << scene.dx << " m, delta = " << scene.horizon
         << " m, l_c = " << l_c << " m"
-        << (load_name == "sigma" ? ", dry crack under the remote stress sigma" :
-                                   "")
+        << (remote ? ", dry crack under the remote stress sigma" : "")
         << std::endl;
     for (const auto &c : checks)
       out << "  " << load_name << " = " << std::fixed << std::setprecision(3) << c.pressure / 1e6

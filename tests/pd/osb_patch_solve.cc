@@ -51,7 +51,9 @@ check(std::ofstream &log,
     "subsection Peridynamics\n set Volume correction = " +
     volume_correction + "\nend\n";
   const bool   partial = volume_correction == "partial volume";
-  const double radius  = 3 * 0.02 + (partial ? 0.5 * std::sqrt(dim) * 0.02 : 0.);
+  // The layer that makes the interior exact is twice the family radius.
+  const double radius =
+    hfpd::Scene<dim>(parameters_from(common)).family_radius;
   const std::string name  = solver + (partial ? ", partial volume" : "");
   const std::string layer = partial ? "2 R" : "2 delta";
   {

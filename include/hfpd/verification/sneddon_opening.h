@@ -59,6 +59,11 @@ namespace hfpd
                    const double                 s_c,
                    CsvFile                     &csv);
 
+    /// The load the check reports at time @p t: the crack pressure, or the
+    /// remote stress of a dry crack ('Verification/Remote stress').
+    double
+    load(const double t) const;
+
     /// The first step that breaks bonds: the row 'initiation_pressure'.
     void
     record_initiation(const double time, const double p, const double dp, CsvFile &csv);
@@ -95,6 +100,7 @@ namespace hfpd
     const Parameters   &prm;
     LineSegment         crack;
     double              l_c, x_c, y_c, y_above, y_below;
+    bool                remote;    // the load is a remote stress
     std::string         load_name; // "p" (crack pressure) or "sigma" (remote)
     std::vector<Check>  checks;
     double              initiation_time = -1, initiation_pressure = 0,
