@@ -72,169 +72,160 @@ namespace hfpd
         volume.reinit(flow.dof_handler().locally_owned_dofs(), comm);
       }
     Report report;
-    try
-      {
-        const std::string &scheme = prm.fluid_driven.coupling_scheme;
-        if (scheme == "staggered" || scheme == "stabilised staggered")
-          {
-            // Step 1 with the lagged volume change Q^T (u^n - u^{n-1}),
-            // then step 2. Stabilised: beta M p^k with the extrapolated
-            // p^k = 2 p^n - p^{n-1}, that is + beta (dp^{n+1} - dp^n) on the
-            // left-hand side.
-            solid.displacement_change(u_previous, du);
-            biot.volume_change(du, volume);
-            if (scheme == "staggered")
-              report.flow =
-                flow.advance(time, dt, coupling, properties_changed, &volume);
-            else
-              {
-                if (p_previous.size() == 0)
-                  p_previous = flow.pressure();
-                const TrilinosWrappers::MPI::Vector extrapolated =
-                  extrapolated_pressure(flow.pressure());
-                p_previous = flow.pressure();
-                report.flow = flow.advance(
-                  time, dt, coupling, properties_changed, &volume, &extrapolated);
-              }
-            u_previous = solid.displacement();
-            solve_solid(time + dt, step, report);
-            report.coupling_iterations = 1;
-            return report;
-          }
-
-        // Fixed stress: iterate with Q^T (u^k - u^n) and p^k. Aitken's
-        // dynamic relaxation (Irons and Tuck 1969; Kuettler and Wall 2008)
-        // p^{k+1} = p^k + omega_k (p~ - p^k) accelerates the contraction;
-        // it changes the iterates, not the converged step.
-        const std::vector<double>     u_n = solid.displacement();
-        TrilinosWrappers::MPI::Vector p_n(flow.pressure()), p_k(p_n);
-        const IndexSet &owned_p = flow.dof_handler().locally_owned_dofs();
-        TrilinosWrappers::MPI::Vector r(owned_p, comm), r_old(owned_p, comm),
-          relaxed(owned_p, comm);
-        if (prm.fluid_driven.extrapolate && p_previous.size() > 0 &&
-            !broke_last_step)
-          {
-            p_k = extrapolated_pressure(p_n);
-            extrapolate_displacement(u_n);
-          }
-        const double reduction = prm.fluid_driven.inner_solid_reduction;
-        double       omega     = 1;
-        // Each round of bond breaking restarts the relaxation.
-        unsigned int round_start = 0, rounds = 0;
-        // The flow's matrix, constraints and right-hand side but for the
-        // iterate's terms once per step; its CG iterations summed.
-        flow.begin_coupled_step(time, dt, coupling, properties_changed);
-        unsigned int flow_iterations = 0;
-        for (unsigned int k = 0;; ++k)
-          {
+      const std::string &scheme = prm.fluid_driven.coupling_scheme;
+      if (scheme == "staggered" || scheme == "stabilised staggered")
+        {
+          // Step 1 with the lagged volume change Q^T (u^n - u^{n-1}),
+          // then step 2. Stabilised: beta M p^k with the extrapolated
+          // p^k = 2 p^n - p^{n-1}, that is + beta (dp^{n+1} - dp^n) on the
+          // left-hand side.
+          solid.displacement_change(u_previous, du);
+          biot.volume_change(du, volume);
+          if (scheme == "staggered")
+            report.flow =
+              flow.advance(time, dt, coupling, properties_changed, &volume);
+          else
             {
-              const auto scope = section(solid.timer, "coupling: skeleton volume");
-              solid.displacement_change(u_n, du);
-              biot.volume_change(du, volume);
+              if (p_previous.size() == 0)
+                p_previous = flow.pressure();
+              const TrilinosWrappers::MPI::Vector extrapolated =
+                extrapolated_pressure(flow.pressure());
+              p_previous = flow.pressure();
+              report.flow = flow.advance(
+                time, dt, coupling, properties_changed, &volume, &extrapolated);
             }
-            flow_iterations += flow.solve_coupled_iterate(p_k, volume);
-            // The pressure change of this iteration against that of the step.
-            double change = 0, step_change = 0, p_max = 0;
-            const auto &p_new = flow.pressure();
-            for (const auto i : flow.dof_handler().locally_owned_dofs())
-              {
-                change      = std::max(change, std::abs(p_new[i] - p_k[i]));
-                step_change = std::max(step_change, std::abs(p_new[i] - p_n[i]));
-                p_max       = std::max(p_max, std::abs(p_new[i]));
-              }
-            change      = Utilities::MPI::max(change, comm);
-            step_change = Utilities::MPI::max(step_change, comm);
-            p_max       = Utilities::MPI::max(p_max, comm);
-            // Near a steady state the step's change tends to zero, and a
-            // criterion relative to it alone asks for more than the solid
-            // can give: it is solved to 'Solid/Residual tolerance' of its
-            // load, of which alpha p is part, so the iterates' pressure is
-            // not defined better than that fraction of |p|. (Ex. 6 at
-            // Q = 2e-3 stalled at t = 2.013 s with iteration changes of
-            // 0.03 Pa against a limit of 0.027 Pa, p = 0.26 MPa.)
-            const double limit =
-              std::max(prm.fluid_driven.tolerance * step_change,
-                       prm.solid.residual_tolerance * p_max);
-            for (const auto i : owned_p)
-              r[i] = p_new[i] - p_k[i];
-            r.compress(VectorOperation::insert);
-            if (k > round_start)
-              {
-                r_old.sadd(-1., 1., r); // r - r_old
-                const double d2 = r_old.norm_sqr();
-                if (d2 > 0)
-                  omega = std::clamp(-omega * ((r_old * r) - d2) / d2,
-                                     0.05,
-                                     20.);
-              }
-            r_old = r;
-            for (const auto i : owned_p)
-              relaxed[i] = p_k[i] + omega * r[i];
-            relaxed.compress(VectorOperation::insert);
-            p_k = relaxed;
-            flow.set_pressure(p_k);
-            report.coupling_iterations = k + 1;
-            report.pressure_change     = step_change > 0 ? change / step_change : 0;
-            const bool converged = change <= limit;
-            solve_solid(time + dt, step, report, reduction, false);
-            // Bonds break on a converged coupled state only: breaking on
-            // the iterates made the result depend on the path of the
-            // iteration (3 % in p_inj on tests/scenes/fluid_driven_small.prm
-            // between two initial guesses at tolerance 1e-6).
-            if (converged &&
-                report.solid.residual <= prm.solid.residual_tolerance)
-              {
-                const auto broken = solid.break_bonds();
-                if (broken == 0)
-                  break;
-                report.solid.bonds_broken += broken;
-                report.solid.frozen_nodes = solid.n_frozen();
-                if (++rounds >= prm.solid.max_cascade_rounds)
-                  {
-                    report.solid.cascade_capped = true;
-                    break;
-                  }
-                // Re-solve the solid under the same pressure before the
-                // next flow solve, so that the flow sees the broken state
-                // and the next convergence test means something.
-                solve_solid(time + dt, step, report, reduction, false);
-                round_start = k + 1;
-                omega       = 1;
-              }
-            if (k + 1 - round_start >= prm.fluid_driven.max_iterations)
-              {
-                std::ostringstream s;
-                s << "the fixed-stress iteration did not converge at t = "
-                  << time + dt << " s: after " << k + 1 - round_start
-                  << " iterations max |p^{k+1} - p^k| = " << change
-                  << " Pa, " << report.pressure_change
-                  << " of the step's change (tolerance "
-                  << prm.fluid_driven.tolerance << "; limit " << limit
-                  << " Pa), solid |r|/|load| = "
-                  << report.solid.residual << " (tolerance "
-                  << prm.solid.residual_tolerance
-                  << "); raise 'Fluid driven/Maximum coupling iterations' "
-                     "or shorten 'Time/Time step'";
-                throw NumericalError(s.str());
-              }
+          u_previous = solid.displacement();
+          solve_solid(time + dt, step, report);
+          report.coupling_iterations = 1;
+          return report;
+        }
+
+      // Fixed stress: iterate with Q^T (u^k - u^n) and p^k. Aitken's
+      // dynamic relaxation (Irons and Tuck 1969; Kuettler and Wall 2008)
+      // p^{k+1} = p^k + omega_k (p~ - p^k) accelerates the contraction;
+      // it changes the iterates, not the converged step.
+      const std::vector<double>     u_n = solid.displacement();
+      TrilinosWrappers::MPI::Vector p_n(flow.pressure()), p_k(p_n);
+      const IndexSet &owned_p = flow.dof_handler().locally_owned_dofs();
+      TrilinosWrappers::MPI::Vector r(owned_p, comm), r_old(owned_p, comm),
+        relaxed(owned_p, comm);
+      if (prm.fluid_driven.extrapolate && p_previous.size() > 0 &&
+          !broke_last_step)
+        {
+          p_k = extrapolated_pressure(p_n);
+          extrapolate_displacement(u_n);
+        }
+      const double reduction = prm.fluid_driven.inner_solid_reduction;
+      double       omega     = 1;
+      // Each round of bond breaking restarts the relaxation.
+      unsigned int round_start = 0, rounds = 0;
+      // The flow's matrix, constraints and right-hand side but for the
+      // iterate's terms once per step; its CG iterations summed.
+      flow.begin_coupled_step(time, dt, coupling, properties_changed);
+      unsigned int flow_iterations = 0;
+      for (unsigned int k = 0;; ++k)
+        {
+          {
+            const auto scope = section(solid.timer, "coupling: skeleton volume");
+            solid.displacement_change(u_n, du);
+            biot.volume_change(du, volume);
           }
-        u_previous      = u_n;
-        p_previous      = p_n;
-        broke_last_step = report.solid.bonds_broken > 0;
-        // The checks and the balance of the final state, p^{n+1} and the
-        // skeleton's change of the whole step Q^T (u^{n+1} - u^n), once.
-        solid.displacement_change(u_n, du);
-        biot.volume_change(du, volume);
-        report.flow =
-          flow.complete_step(flow.pressure(), time, dt, coupling, &volume);
-        report.flow.linear_iterations = flow_iterations;
-      }
-    catch (const NumericalError &e)
-      {
-        std::ostringstream s;
-        s << "step " << step << ": " << e.what();
-        throw NumericalError(s.str());
-      }
+          flow_iterations += flow.solve_coupled_iterate(p_k, volume);
+          // The pressure change of this iteration against that of the step.
+          double change = 0, step_change = 0, p_max = 0;
+          const auto &p_new = flow.pressure();
+          for (const auto i : flow.dof_handler().locally_owned_dofs())
+            {
+              change      = std::max(change, std::abs(p_new[i] - p_k[i]));
+              step_change = std::max(step_change, std::abs(p_new[i] - p_n[i]));
+              p_max       = std::max(p_max, std::abs(p_new[i]));
+            }
+          change      = Utilities::MPI::max(change, comm);
+          step_change = Utilities::MPI::max(step_change, comm);
+          p_max       = Utilities::MPI::max(p_max, comm);
+          // Near a steady state the step's change tends to zero, and a
+          // criterion relative to it alone asks for more than the solid
+          // can give: it is solved to 'Solid/Residual tolerance' of its
+          // load, of which alpha p is part, so the iterates' pressure is
+          // not defined better than that fraction of |p|. (Ex. 6 at
+          // Q = 2e-3 stalled at t = 2.013 s with iteration changes of
+          // 0.03 Pa against a limit of 0.027 Pa, p = 0.26 MPa.)
+          const double limit =
+            std::max(prm.fluid_driven.tolerance * step_change,
+                     prm.solid.residual_tolerance * p_max);
+          for (const auto i : owned_p)
+            r[i] = p_new[i] - p_k[i];
+          r.compress(VectorOperation::insert);
+          if (k > round_start)
+            {
+              r_old.sadd(-1., 1., r); // r - r_old
+              const double d2 = r_old.norm_sqr();
+              if (d2 > 0)
+                omega = std::clamp(-omega * ((r_old * r) - d2) / d2,
+                                   0.05,
+                                   20.);
+            }
+          r_old = r;
+          for (const auto i : owned_p)
+            relaxed[i] = p_k[i] + omega * r[i];
+          relaxed.compress(VectorOperation::insert);
+          p_k = relaxed;
+          flow.set_pressure(p_k);
+          report.coupling_iterations = k + 1;
+          report.pressure_change     = step_change > 0 ? change / step_change : 0;
+          const bool converged = change <= limit;
+          solve_solid(time + dt, step, report, reduction, false);
+          // Bonds break on a converged coupled state only: breaking on
+          // the iterates made the result depend on the path of the
+          // iteration (3 % in p_inj on tests/scenes/fluid_driven_small.prm
+          // between two initial guesses at tolerance 1e-6).
+          if (converged &&
+              report.solid.residual <= prm.solid.residual_tolerance)
+            {
+              const auto broken = solid.break_bonds();
+              if (broken == 0)
+                break;
+              report.solid.bonds_broken += broken;
+              report.solid.frozen_nodes = solid.n_frozen();
+              if (++rounds >= prm.solid.max_cascade_rounds)
+                {
+                  report.solid.cascade_capped = true;
+                  break;
+                }
+              // Re-solve the solid under the same pressure before the
+              // next flow solve, so that the flow sees the broken state
+              // and the next convergence test means something.
+              solve_solid(time + dt, step, report, reduction, false);
+              round_start = k + 1;
+              omega       = 1;
+            }
+          if (k + 1 - round_start >= prm.fluid_driven.max_iterations)
+            {
+              std::ostringstream s;
+              s << "the fixed-stress iteration did not converge at t = "
+                << time + dt << " s: after " << k + 1 - round_start
+                << " iterations max |p^{k+1} - p^k| = " << change
+                << " Pa, " << report.pressure_change
+                << " of the step's change (tolerance "
+                << prm.fluid_driven.tolerance << "; limit " << limit
+                << " Pa), solid |r|/|load| = "
+                << report.solid.residual << " (tolerance "
+                << prm.solid.residual_tolerance
+                << "); raise 'Fluid driven/Maximum coupling iterations' "
+                   "or shorten 'Time/Time step'";
+              throw NumericalError(s.str());
+            }
+        }
+      u_previous      = u_n;
+      p_previous      = p_n;
+      broke_last_step = report.solid.bonds_broken > 0;
+      // The checks and the balance of the final state, p^{n+1} and the
+      // skeleton's change of the whole step Q^T (u^{n+1} - u^n), once.
+      solid.displacement_change(u_n, du);
+      biot.volume_change(du, volume);
+      report.flow =
+        flow.complete_step(flow.pressure(), time, dt, coupling, &volume);
+      report.flow.linear_iterations = flow_iterations;
     return report;
   }
 

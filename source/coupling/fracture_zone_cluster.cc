@@ -111,6 +111,27 @@ namespace hfpd
     return cluster;
   }
 
+  template <int dim>
+  std::pair<double, double>
+  FractureZoneCluster<dim>::x_extent(
+    const parallel::distributed::Triangulation<dim> &tria,
+    const DamagePermeabilityCoupling<dim>           &coupling,
+    const double                                     dx)
+  {
+    double lo = 1e300, hi = -1e300;
+    for (const auto &cell : tria.active_cell_iterators())
+      if (cell->is_locally_owned() &&
+          coupling[cell->active_cell_index()].zone == Zone::fracture)
+        {
+          lo = std::min(lo, cell->center()[0]);
+          hi = std::max(hi, cell->center()[0]);
+        }
+    lo = Utilities::MPI::min(lo, tria.get_communicator());
+    hi = Utilities::MPI::max(hi, tria.get_communicator());
+    return lo > hi ? std::make_pair(0., 0.) :
+                     std::make_pair(lo - 0.5 * dx, hi + 0.5 * dx);
+  }
+
   template struct FractureZoneCluster<2>;
   template struct FractureZoneCluster<3>;
 } // namespace hfpd

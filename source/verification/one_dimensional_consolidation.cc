@@ -185,6 +185,46 @@ namespace hfpd
     out.get_stream().unsetf(std::ios_base::floatfield);
   }
 
+  template <int dim>
+  void
+  OneDimensionalConsolidation<dim>::setup(const SceneFields<dim> &f)
+  {
+    fields             = &f;
+    pressure_evaluator = std::make_unique<PointEvaluator<dim>>(
+      f.flow.dof_handler(), pressure_points());
+    displacement_evaluator = std::make_unique<PointEvaluator<dim>>(
+      f.flow.dof_handler(), displacement_points());
+  }
+
+  template <int dim>
+  std::vector<double>
+  OneDimensionalConsolidation<dim>::stop_times() const
+  {
+    return prm.verification.check_times;
+  }
+
+  template <int dim>
+  void
+  OneDimensionalConsolidation<dim>::after_step(const TimeGrid &time,
+                                               const double,
+                                               const StepResult<dim> &,
+                                               CsvFile &csv)
+  {
+    if (time.is_at_any(prm.verification.check_times))
+      record(time.current(),
+             pressure_evaluator->evaluate(fields->flow.pressure()),
+             displacement_evaluator->evaluate(
+               fields->displacement_component(0)),
+             csv);
+  }
+
   template class OneDimensionalConsolidation<2>;
   template class OneDimensionalConsolidation<3>;
+
+  HFPD_REGISTER_EXACT_SOLUTION_CHECK(
+    OneDimensionalConsolidation,
+    3,
+    "1d consolidation",
+    "paper Ex. 1, p/P0 and u/(a P0 L) on the central axis of a column loaded "
+    "and drained on its Left side against Eqs. 4.1-4.2.")
 } // namespace hfpd

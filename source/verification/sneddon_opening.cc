@@ -1,3 +1,4 @@
+#include <hfpd/coupling/fracture_zone_cluster.h>
 #include <hfpd/errors.h>
 #include <hfpd/verification/sneddon_opening.h>
 
@@ -35,6 +36,9 @@ namespace hfpd
     : scene(scene)
     , prm(prm)
   {
+    if (prm.scene.kind != "pressure driven")
+      throw InputError("entry 'Verification/Exact solution' = 'sneddon' "
+                       "needs 'Scene/Kind' = pressure driven.");
     if (scene.initial_cracks.empty())
       throw InputError("entry 'Verification/Exact solution' = 'sneddon' "
                        "needs an initial crack ('Cracks/Initial cracks' is "
@@ -212,10 +216,49 @@ namespace hfpd
 
   template <int dim>
   void
-  SneddonOpening<dim>::set_final_tips(const double x_min, const double x_max)
+  SneddonOpening<dim>::setup(const SceneFields<dim> &f)
   {
-    tip_min = x_min;
-    tip_max = x_max;
+    fields = &f;
+    notch  = FractureZoneCluster<dim>::x_extent(f.tria, f.coupling, scene.dx);
+    for (const auto &c : scene.initial_cracks)
+      {
+        notch.first  = std::min({notch.first, c.a[0], c.b[0]});
+        notch.second = std::max({notch.second, c.a[0], c.b[0]});
+      }
+  }
+
+  template <int dim>
+  std::vector<double>
+  SneddonOpening<dim>::stop_times() const
+  {
+    return prm.verification.check_times;
+  }
+
+  template <int dim>
+  void
+  SneddonOpening<dim>::after_step(const TimeGrid        &time,
+                                  const double           dt,
+                                  const StepResult<dim> &result,
+                                  CsvFile               &csv)
+  {
+    const double t = time.current();
+    if (result.bonds_broken > 0)
+      record_initiation(t, load(t), load(t) - load(t - dt), csv);
+    if (time.is_at_any(prm.verification.check_times))
+      record_opening(*fields->solid,
+                     fields->quasi_static->displacement(),
+                     t,
+                     load(t),
+                     fields->quasi_static->critical_stretch(),
+                     csv);
+    const auto extent =
+      FractureZoneCluster<dim>::x_extent(fields->tria, fields->coupling, scene.dx);
+    if (extent.first < notch.first - 0.5 * scene.dx ||
+        extent.second > notch.second + 0.5 * scene.dx)
+      record_propagation(t, load(t), csv);
+    // The tips at the end of the run, for the symmetry check.
+    tip_min = extent.first;
+    tip_max = extent.second;
   }
 
   template <int dim>
@@ -294,4 +337,11 @@ namespace hfpd
 
   template class SneddonOpening<2>;
   template class SneddonOpening<3>;
+
+  HFPD_REGISTER_EXACT_SOLUTION_CHECK(
+    SneddonOpening,
+    2,
+    "sneddon",
+    "paper Ex. 3, the half opening along the first initial crack against "
+    "Eq. 4.5, and the load at initiation against Griffith's.")
 } // namespace hfpd

@@ -61,7 +61,7 @@ namespace hfpd
 
     /// Steps 1 and 2 from @p time to @p time + @p dt. Throws NumericalError
     /// (from either solver, or a fixed-stress iteration that does not
-    /// converge) naming @p step.
+    /// converge); the driver adds the step and the time.
     Report
     advance(const double                           time,
             const double                           dt,

@@ -18,6 +18,7 @@
 #include <hfpd/coupling/damage_permeability_coupling.h>
 
 #include <array>
+#include <utility>
 
 namespace hfpd
 {
@@ -41,6 +42,13 @@ namespace hfpd
            const DamagePermeabilityCoupling<dim>           &coupling,
            const Point<dim>                                &lower_left,
            const double                                     dx);
+
+    /// The x extent [min, max] of all fracture-zone cells over all ranks,
+    /// to the outer faces of the outermost cells; (0, 0) if there is none.
+    static std::pair<double, double>
+    x_extent(const parallel::distributed::Triangulation<dim> &tria,
+             const DamagePermeabilityCoupling<dim>           &coupling,
+             const double                                     dx);
   };
 } // namespace hfpd
 

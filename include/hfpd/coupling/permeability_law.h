@@ -1,7 +1,11 @@
 // hfpd: how a crack's aperture becomes the permeability of a fracture
-// element. A small swappable class, chosen by name in the .prm file.
+// element. A small swappable class, chosen by name in the .prm file
+// ('Fracture flow/Permeability law'); each law is one file under
+// source/coupling/laws/ that registers itself with HFPD_REGISTER_PERMEABILITY_LAW.
 #ifndef hfpd_permeability_law_h
 #define hfpd_permeability_law_h
+
+#include <hfpd/plugin_registry.h>
 
 #include <memory>
 #include <string>
@@ -23,11 +27,26 @@ namespace hfpd
     virtual double
     fluid_fraction(const double aperture, const double element_width) const = 0;
 
-    /// The laws by their .prm names: 'cubic law' and
-    /// 'cubic law per element width'.
+    using Registry = PluginRegistry<PermeabilityLaw>;
+
+    /// The law registered under @p name; InputError listing the registered
+    /// names if there is none.
     static std::unique_ptr<PermeabilityLaw>
     create(const std::string &name);
   };
 } // namespace hfpd
+
+/// Registers the law @p Class (default-constructible) under @p name at
+/// @p position in the list of laws.
+#define HFPD_REGISTER_PERMEABILITY_LAW(Class, position, name, description) \
+  namespace                                                               \
+  {                                                                       \
+    const bool Class##_registered =                                       \
+      hfpd::PermeabilityLaw::Registry::instance().add(                    \
+        {position, name, description, nullptr, []() {                     \
+           return std::unique_ptr<hfpd::PermeabilityLaw>(                 \
+             std::make_unique<Class>());                                  \
+         }});                                                             \
+  }
 
 #endif

@@ -11,6 +11,11 @@
 #ifndef hfpd_one_dimensional_consolidation_h
 #define hfpd_one_dimensional_consolidation_h
 
+#include <hfpd/point_evaluator.h>
+#include <hfpd/verification/exact_solution_check.h>
+
+#include <memory>
+
 #include <deal.II/base/conditional_ostream.h>
 #include <deal.II/base/point.h>
 
@@ -28,7 +33,7 @@ namespace hfpd
   /// Left side (x = x_min), L = x_max - x_min; values are compared on the
   /// box's central axis.
   template <int dim>
-  class OneDimensionalConsolidation
+  class OneDimensionalConsolidation : public ExactSolutionCheck<dim>
   {
   public:
     OneDimensionalConsolidation(const Scene<dim> &scene, const Parameters &prm);
@@ -62,8 +67,23 @@ namespace hfpd
            const std::vector<double> &u_x,
            CsvFile                   &csv);
 
+    /// The points where p and u_x are evaluated.
     void
-    print_summary(ConditionalOStream &out) const;
+    setup(const SceneFields<dim> &fields) override;
+
+    /// 'Verification/Check times'.
+    std::vector<double>
+    stop_times() const override;
+
+    /// record() at the check times (also at t = 0+, the undrained start).
+    void
+    after_step(const TimeGrid        &time,
+               const double           dt,
+               const StepResult<dim> &result,
+               CsvFile               &csv) override;
+
+    void
+    print_summary(ConditionalOStream &out) const override;
 
     /// The constants of the exact solution.
     double a, b, v, c, L;
@@ -82,6 +102,8 @@ namespace hfpd
         const double      reference) const;
 
     const Parameters       &prm;
+    const SceneFields<dim> *fields = nullptr;
+    std::unique_ptr<PointEvaluator<dim>> pressure_evaluator, displacement_evaluator;
     double                  x0, P0;
     std::vector<Point<dim>> p_points, u_points;
     struct Check

@@ -4,6 +4,8 @@
 #ifndef hfpd_sneddon_opening_h
 #define hfpd_sneddon_opening_h
 
+#include <hfpd/verification/exact_solution_check.h>
+
 #include <deal.II/base/conditional_ostream.h>
 
 #include <hfpd/line_segment.h>
@@ -40,11 +42,41 @@ namespace hfpd
   /// between the node rows just above and just below it, at each node x;
   /// under a remote stress less the uncracked body's share of that jump.
   template <int dim>
-  class SneddonOpening
+  class SneddonOpening : public ExactSolutionCheck<dim>
   {
   public:
+    /// Throws InputError unless the scene is 'pressure driven' with a
+    /// horizontal first initial crack between two node rows.
     SneddonOpening(const Scene<dim> &scene, const Parameters &prm);
 
+    /// The notch: the fracture zone and the initial cracks' ends at the
+    /// start; a fracture cell beyond it is propagation.
+    void
+    setup(const SceneFields<dim> &fields) override;
+
+    /// 'Verification/Check times'.
+    std::vector<double>
+    stop_times() const override;
+
+    /// The initiation (the first step that breaks bonds) before the opening
+    /// at a check time: a check in the step that breaks the first bonds then
+    /// knows that its stretch is no longer a first-break estimate. Then the
+    /// propagation and the tips.
+    void
+    after_step(const TimeGrid        &time,
+               const double           dt,
+               const StepResult<dim> &result,
+               CsvFile               &csv) override;
+
+    void
+    print_summary(ConditionalOStream &out) const override;
+
+    /// The load the check reports at time @p t: the crack pressure, or the
+    /// remote stress of a dry crack ('Verification/Remote stress').
+    double
+    load(const double t) const;
+
+  private:
     /// Compare the opening under the crack pressure @p p at @p time with
     /// Sneddon's; rows 'half_opening' into @p csv. Also the largest stretch
     /// of an intact bond: while nothing has broken and the load is
@@ -59,29 +91,18 @@ namespace hfpd
                    const double                 s_c,
                    CsvFile                     &csv);
 
-    /// The load the check reports at time @p t: the crack pressure, or the
-    /// remote stress of a dry crack ('Verification/Remote stress').
-    double
-    load(const double t) const;
-
     /// The first step that breaks bonds: the row 'initiation_pressure'.
     void
-    record_initiation(const double time, const double p, const double dp, CsvFile &csv);
+    record_initiation(const double time,
+                      const double p,
+                      const double dp,
+                      CsvFile     &csv);
 
     /// The first step in which the fracture zone reaches a cell beyond the
     /// notch: the row 'propagation_pressure' (reference: Griffith's).
     void
     record_propagation(const double time, const double p, CsvFile &csv);
 
-    /// The tip positions at the end of the run (x extent of the fracture
-    /// zone), for the symmetry check.
-    void
-    set_final_tips(const double x_min, const double x_max);
-
-    void
-    print_summary(ConditionalOStream &out) const;
-
-  private:
     /// A verification.csv row at the crack's centre.
     std::vector<double>
     centre_row(const double time,
@@ -96,7 +117,9 @@ namespace hfpd
       double     s_c, largest_stretch, first_break_estimate;
       Point<dim> largest_stretch_from, largest_stretch_to;
     };
-    const Scene<dim>   &scene;
+    const Scene<dim>       &scene;
+    const SceneFields<dim> *fields = nullptr;
+    std::pair<double, double> notch; // x extent at the start
     const Parameters   &prm;
     LineSegment         crack;
     double              l_c, x_c, y_c, y_above, y_below;

@@ -1,0 +1,136 @@
+// hfpd: a list of named variants of one interface (scene kinds, exact
+// solution checks, permeability laws), each registered by the file that
+// defines it, as ASPECT's plugins are. A new variant is one new .cc file:
+// hfpd_lib is a shared library built from every file under source/, so the
+// static registration object of each file runs when the library loads,
+// before main() declares the parameters.
+#ifndef hfpd_plugin_registry_h
+#define hfpd_plugin_registry_h
+
+#include <deal.II/base/parameter_handler.h>
+
+#include <hfpd/errors.h>
+
+#include <algorithm>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace hfpd
+{
+  /// Variants of @p Interface, created from the arguments @p Args.
+  template <typename Interface, typename... Args>
+  class PluginRegistry
+  {
+  public:
+    using Factory = std::function<std::unique_ptr<Interface>(Args...)>;
+
+    struct Entry
+    {
+      /// The place in the lists below. Static initialisation runs in an
+      /// order the linker chooses; the position keeps the printed selection
+      /// and the error messages the same whatever it is.
+      unsigned int position;
+      std::string  name;
+      std::string  description;
+      /// Declares the variant's own .prm subsection, or null.
+      void (*declare_parameters)(dealii::ParameterHandler &);
+      Factory factory;
+    };
+
+    /// The one registry of this interface.
+    static PluginRegistry &
+    instance()
+    {
+      static PluginRegistry registry;
+      return registry;
+    }
+
+    /// Called by the registration objects; returns true so that it can
+    /// initialise one.
+    bool
+    add(Entry entry)
+    {
+      const auto at = std::find_if(entries.begin(),
+                                   entries.end(),
+                                   [&](const Entry &e) {
+                                     return e.position > entry.position;
+                                   });
+      entries.insert(at, std::move(entry));
+      return true;
+    }
+
+    /// "a|b|c", for Patterns::Selection.
+    std::string
+    selection() const
+    {
+      std::string s;
+      for (const auto &e : entries)
+        s += (s.empty() ? "" : "|") + e.name;
+      return s;
+    }
+
+    /// "'a', 'b', 'c'", for error messages.
+    std::string
+    allowed() const
+    {
+      std::string s;
+      for (const auto &e : entries)
+        s += (s.empty() ? "'" : ", '") + e.name + "'";
+      return s;
+    }
+
+    bool
+    contains(const std::string &name) const
+    {
+      return find(name) != nullptr;
+    }
+
+    /// Each variant's description, "'name': description", one after the
+    /// other, for the documentation of the entry that chooses one.
+    std::string
+    descriptions() const
+    {
+      std::string s;
+      for (const auto &e : entries)
+        s += (s.empty() ? "'" : " '") + e.name + "': " + e.description;
+      return s;
+    }
+
+    /// Every variant's own subsection, in the registry's order.
+    void
+    declare_parameters(dealii::ParameterHandler &prm) const
+    {
+      for (const auto &e : entries)
+        if (e.declare_parameters)
+          e.declare_parameters(prm);
+    }
+
+    /// The variant @p name; InputError naming @p what (the entry that chose
+    /// it) and the allowed names if there is none.
+    std::unique_ptr<Interface>
+    create(const std::string &name, const std::string &what, Args... args) const
+    {
+      const Entry *e = find(name);
+      if (!e)
+        throw InputError("unknown " + what + " '" + name +
+                         "'; allowed: " + allowed() + ".");
+      return e->factory(std::forward<Args>(args)...);
+    }
+
+  private:
+    const Entry *
+    find(const std::string &name) const
+    {
+      for (const auto &e : entries)
+        if (e.name == name)
+          return &e;
+      return nullptr;
+    }
+
+    std::vector<Entry> entries;
+  };
+} // namespace hfpd
+
+#endif

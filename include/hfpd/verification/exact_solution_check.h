@@ -1,0 +1,84 @@
+// hfpd: a comparison of a run with an exact solution ('Verification/Exact
+// solution'): it names the times the run must land on, compares after
+// each step where due (rows into verification.csv) and prints its verdict
+// at the end. Each check is a class that registers itself by name with
+// HFPD_REGISTER_EXACT_SOLUTION_CHECK in the file that defines it; 'none' is
+// no check at all.
+#ifndef hfpd_exact_solution_check_h
+#define hfpd_exact_solution_check_h
+
+#include <deal.II/base/conditional_ostream.h>
+
+#include <hfpd/output/csv_file.h>
+#include <hfpd/parameters.h>
+#include <hfpd/plugin_registry.h>
+#include <hfpd/scene.h>
+#include <hfpd/scene_fields.h>
+#include <hfpd/step_result.h>
+#include <hfpd/time_grid.h>
+
+#include <vector>
+
+namespace hfpd
+{
+  using namespace dealii;
+
+  template <int dim>
+  class ExactSolutionCheck
+  {
+  public:
+    virtual ~ExactSolutionCheck() = default;
+
+    /// Once the driver's fields are set up (evaluation points, the initial
+    /// state); may throw InputError.
+    virtual void
+    setup(const SceneFields<dim> &)
+    {}
+
+    /// The times at which the check compares; the time loop lands on them.
+    virtual std::vector<double>
+    stop_times() const = 0;
+
+    /// After each recorded step (@p dt = 0 for the initial step): compare
+    /// where due, rows into @p csv (verification.csv).
+    virtual void
+    after_step(const TimeGrid        &time,
+               const double           dt,
+               const StepResult<dim> &result,
+               CsvFile               &csv) = 0;
+
+    /// Optional comparisons are closed here (the end of the run).
+    virtual void
+    print_summary(ConditionalOStream &out) const = 0;
+
+    using Registry = PluginRegistry<ExactSolutionCheck<dim>,
+                                    const Scene<dim> &,
+                                    const Parameters &>;
+  };
+} // namespace hfpd
+
+/// Registers the check template @p Class (constructed from the Scene and
+/// the Parameters) under @p name at @p position in 'Verification/Exact
+/// solution''s list, in 2D and 3D.
+#define HFPD_REGISTER_EXACT_SOLUTION_CHECK(Class, position, name, description) \
+  namespace                                                                    \
+  {                                                                            \
+    template <int dim>                                                         \
+    bool                                                                       \
+    register_##Class()                                                         \
+    {                                                                          \
+      return hfpd::ExactSolutionCheck<dim>::Registry::instance().add(          \
+        {position,                                                             \
+         name,                                                                 \
+         description,                                                          \
+         nullptr,                                                              \
+         [](const hfpd::Scene<dim> &scene, const hfpd::Parameters &prm) {      \
+           return std::unique_ptr<hfpd::ExactSolutionCheck<dim>>(              \
+             std::make_unique<Class<dim>>(scene, prm));                  \
+         }});                                                                  \
+    }                                                                          \
+    const bool Class##_registered_2d = register_##Class<2>();                  \
+    const bool Class##_registered_3d = register_##Class<3>();                  \
+  }
+
+#endif

@@ -1,0 +1,217 @@
+// @sect3{The fluid-driven scene kind (paper Sect. 3.4.3, Ex. 5 and 6)}
+//
+// Injection at a point drives the crack. Each step follows the flow chart
+// of the paper's Fig. 3: the pressure with the skeleton's volume change,
+// the solid with bond breaking (StaggeredHydraulicFracture: the paper's
+// staggered step or the fixed-stress iteration), then, in the driver,
+// damage, zones, aperture and permeability for the next step. Unlike the
+// pressure-driven scene nothing is prescribed on the crack: its pressure
+// is what the injected fluid makes.
+#include <hfpd/coupled/fluid_driven_history.h>
+#include <hfpd/coupled/staggered_hydraulic_fracture.h>
+#include <hfpd/coupling/fracture_zone_cluster.h>
+#include <hfpd/point_evaluator.h>
+#include <hfpd/scene_kinds/scene_kind.h>
+
+#include <iomanip>
+#include <memory>
+
+namespace hfpd
+{
+  namespace
+  {
+    template <int dim>
+    class FluidDriven : public SceneKind<dim>
+    {
+    public:
+      FluidDriven(const Parameters &prm)
+        : prm(prm)
+      {}
+
+      void
+      check(const Scene<dim> &scene) const override
+      {
+        if (scene.sources.empty())
+          throw InputError("Scene/Kind = fluid driven: injection drives the "
+                           "crack, but 'Injection/Points' is empty; give at "
+                           "least one point and its rate.");
+      }
+
+      bool
+      needs_solid() const override
+      {
+        return true;
+      }
+
+      /// The crack mouth: the two points half a cell either side of the
+      /// crack the injection point lies on (the first initial crack; a
+      /// horizontal crack if there is none).
+      void
+      setup(SceneFields<dim> &f) override
+      {
+        fields = &f;
+        staggered = std::make_unique<StaggeredHydraulicFracture<dim>>(
+          f.flow, *f.quasi_static, prm);
+        const auto       &scene = f.scene;
+        const Point<dim> &x0    = scene.sources.front().location;
+        mouth_normal[1]         = 1;
+        if (!scene.initial_cracks.empty())
+          {
+            const auto  &c = scene.initial_cracks.front();
+            const double t = c.length();
+            mouth_normal[0] = -(c.b[1] - c.a[1]) / t;
+            mouth_normal[1] = (c.b[0] - c.a[0]) / t;
+          }
+        injection_point =
+          std::make_unique<PointEvaluator<dim>>(f.flow.dof_handler(),
+                                                std::vector<Point<dim>>{x0});
+        mouth_points = std::make_unique<PointEvaluator<dim>>(
+          f.flow.dof_handler(),
+          std::vector<Point<dim>>{x0 - 0.5 * scene.dx * mouth_normal,
+                                  x0 + 0.5 * scene.dx * mouth_normal});
+        history = std::make_unique<FluidDrivenHistory>(x0[0], scene.dx);
+      }
+
+      std::vector<std::string>
+      statistics_columns() const override
+      {
+        return {"injection_pressure", "crack_mouth_opening", "crack_length",
+                "crack_cells",        "crack_x_min",         "crack_x_max",
+                "crack_y_min",        "crack_y_max",         "max_aperture",
+                "bonds_broken",       "solid_solves",        "solid_iterations",
+                "solid_cg_iterations", "frozen_nodes",
+                "skeleton_volume_change", "coupling_iterations"};
+      }
+
+      StepResult<dim>
+      advance(const double       time,
+              const double       dt,
+              const unsigned int step,
+              const bool         properties_changed) override
+      {
+        TimerOutput::Scope t(fields->timer, "staggered step (flow and solid)");
+        report = staggered->advance(
+          time, dt, fields->coupling, properties_changed, step);
+        StepResult<dim> result;
+        result.flow           = report.flow;
+        result.bonds_broken   = report.solid.bonds_broken;
+        result.cascade_capped = report.solid.cascade_capped;
+        return result;
+      }
+
+      bool
+      updates_properties() const override
+      {
+        return true;
+      }
+
+      /// The crack as it is after the step: the injection pressure, the
+      /// mouth opening, the fracture-zone cluster around the injection
+      /// point, the largest node aperture.
+      std::vector<std::pair<std::string, double>>
+      step_columns(const double) override
+      {
+        state.injection_pressure =
+          injection_point->evaluate(fields->flow.pressure())[0];
+        state.mouth_opening = 0;
+        for (unsigned int d = 0; d < dim; ++d)
+          {
+            const auto u =
+              mouth_points->evaluate(fields->displacement_component(d));
+            state.mouth_opening += (u[1] - u[0]) * mouth_normal[d];
+          }
+        cluster = FractureZoneCluster<dim>::around(
+          fields->scene.sources.front().location,
+          fields->tria,
+          fields->coupling,
+          fields->scene.lower_left,
+          fields->scene.dx);
+        const double max_aperture = fields->node_aperture.size() ?
+                                      fields->node_aperture.linfty_norm() :
+                                      0.;
+        return {{"injection_pressure", state.injection_pressure},
+                {"crack_mouth_opening", state.mouth_opening},
+                {"crack_length", cluster.length},
+                {"crack_cells", double(cluster.n_cells)},
+                {"crack_x_min", cluster.lower[0]},
+                {"crack_x_max", cluster.upper[0]},
+                {"crack_y_min", cluster.lower[1]},
+                {"crack_y_max", cluster.upper[1]},
+                {"max_aperture", max_aperture},
+                {"bonds_broken", double(report.solid.bonds_broken)},
+                {"solid_solves", double(report.solid.solves)},
+                {"solid_iterations", double(report.solid.iterations)},
+                {"solid_cg_iterations", double(report.solid.linear_iterations)},
+                {"frozen_nodes", double(report.solid.frozen_nodes)},
+                {"skeleton_volume_change", report.flow.skeleton_change},
+                {"coupling_iterations", double(report.coupling_iterations)}};
+      }
+
+      void
+      after_step(const double time,
+                 const StepResult<dim> &,
+                 const double balance_error,
+                 const bool   sample_time) override
+      {
+        history->record({time,
+                         state.injection_pressure,
+                         state.mouth_opening,
+                         cluster.length,
+                         cluster.lower[0],
+                         cluster.upper[0],
+                         static_cast<unsigned int>(report.solid.bonds_broken),
+                         report.coupling_iterations,
+                         balance_error},
+                        sample_time);
+      }
+
+      void
+      print_progress(ConditionalOStream &out,
+                     const unsigned int  step,
+                     const double        time,
+                     const StepResult<dim> &) const override
+      {
+        out << "step " << std::setw(6) << step << "  t = " << std::scientific
+            << std::setprecision(4) << time
+            << " s  p_inj = " << state.injection_pressure << " Pa  CMOD "
+            << state.mouth_opening << " m  crack " << std::fixed
+            << std::setprecision(3) << cluster.length << " m  CG "
+            << report.flow.linear_iterations << "/"
+            << report.solid.linear_iterations << "  coupling it "
+            << report.coupling_iterations << "  bonds broken "
+            << report.solid.bonds_broken << std::endl;
+      }
+
+      /// The iteration counts depend on the partition (the inexact solves'
+      /// paths); quiet runs, the tests, print the results only.
+      void
+      print_summary(ConditionalOStream &out) const override
+      {
+        history->print(out, prm.output.screen != "quiet");
+      }
+
+    private:
+      const Parameters                                 &prm;
+      SceneFields<dim>                                 *fields = nullptr;
+      std::unique_ptr<StaggeredHydraulicFracture<dim>> staggered;
+      typename StaggeredHydraulicFracture<dim>::Report report;
+      std::unique_ptr<PointEvaluator<dim>> injection_point, mouth_points;
+      Tensor<1, dim>                       mouth_normal;
+      std::unique_ptr<FluidDrivenHistory>  history;
+      struct
+      {
+        double injection_pressure = 0, mouth_opening = 0;
+      } state;
+      FractureZoneCluster<dim> cluster;
+    };
+  } // namespace
+
+  HFPD_REGISTER_SCENE_KIND(
+    FluidDriven,
+    3,
+    "fluid driven",
+    "injection drives the crack; the staggered scheme of paper Sect. 3.4.3 "
+    "(the flow step with the skeleton's volume change, then the solid with "
+    "bond breaking, then damage, zones and aperture).",
+    nullptr)
+} // namespace hfpd
