@@ -51,7 +51,7 @@ namespace hfpd
     // communicator would print a warning whenever an input error unwinds.
     , timer(pcout, TimerOutput::never, TimerOutput::wall_times)
     , scene(prm)
-    , kind(SceneKind<dim>::Registry::instance().create(prm.scene.kind,
+    , kind(SceneKind<dim>::registry().create(prm.scene.kind,
                                                        "scene kind",
                                                        prm))
     , tria(comm)
@@ -60,7 +60,7 @@ namespace hfpd
   {
     kind->check(scene);
     if (prm.verification.exact_solution != "none")
-      check = ExactSolutionCheck<dim>::Registry::instance().create(
+      check = ExactSolutionCheck<dim>::registry().create(
         prm.verification.exact_solution, "exact solution", scene, prm);
   }
 

@@ -3,7 +3,12 @@
 // defines it, as ASPECT's plugins are. A new variant is one new .cc file:
 // hfpd_lib is a shared library built from every file under source/, so the
 // static registration object of each file runs when the library loads,
-// before main() declares the parameters.
+// before main() declares the parameters. A program that links the library
+// (a step program under examples/) registers its own variants the same way.
+//
+// Each interface has one registry object, returned by a static function
+// that the library defines out of line (Interface::registry()): a function
+// defined in the header would give the library and a program each a copy.
 #ifndef hfpd_plugin_registry_h
 #define hfpd_plugin_registry_h
 
@@ -38,14 +43,6 @@ namespace hfpd
       void (*declare_parameters)(dealii::ParameterHandler &);
       Factory factory;
     };
-
-    /// The one registry of this interface.
-    static PluginRegistry &
-    instance()
-    {
-      static PluginRegistry registry;
-      return registry;
-    }
 
     /// Called by the registration objects; returns true so that it can
     /// initialise one.

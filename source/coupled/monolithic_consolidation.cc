@@ -152,7 +152,8 @@ namespace hfpd
         biot.assemble(coupling);
         biot_assembled = true;
       }
-    if (rebuilt || properties_changed || solid.tangent_changed)
+    if (rebuilt || properties_changed ||
+        solid.tangent_revision() != jacobian_revision)
       jacobian_current = false;
 
     // The trial state: p^n with the prescribed pressures of t + dt, u^n
@@ -273,7 +274,7 @@ namespace hfpd
         p_ghosted = p;
         ++report.iterations;
       }
-    solid.tangent_changed = false;
+    jacobian_revision = solid.tangent_revision();
     report.flow           = flow.complete_step(p, time, dt, coupling, &volume);
     report.flow.linear_iterations = report.iterations;
     return report;

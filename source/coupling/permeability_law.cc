@@ -2,9 +2,16 @@
 
 namespace hfpd
 {
+  PermeabilityLaw::Registry &
+  PermeabilityLaw::registry()
+  {
+    static Registry laws;
+    return laws;
+  }
+
   std::unique_ptr<PermeabilityLaw>
   PermeabilityLaw::create(const std::string &name)
   {
-    return Registry::instance().create(name, "permeability law");
+    return registry().create(name, "permeability law");
   }
 } // namespace hfpd

@@ -55,8 +55,11 @@ namespace hfpd
     const std::size_t n       = dim * solid.n_owned_nodes();
     const double      tol     = problem.parameters().solid.residual_tolerance;
     const MPI_Comm    comm    = solid.communicator();
-    if (problem.tangent_changed || density.empty())
-      compute_density();
+    if (problem.tangent_revision() != density_revision || density.empty())
+      {
+        compute_density();
+        density_revision = problem.tangent_revision();
+      }
 
     SolidSolveResult    result;
     std::vector<double> r, r_old, v(n, 0.);

@@ -280,7 +280,7 @@ namespace hfpd
             // falls by 60 MB with plain aggregation).
             malloc_trim(0);
           }
-        if (problem.tangent_changed || !amg)
+        if (problem.tangent_revision() != amg_revision || !amg)
           {
             {
               const auto scope =
@@ -289,7 +289,7 @@ namespace hfpd
             }
             const auto scope = section(problem.timer, "solid: AMG set-up");
             build_preconditioner();
-            problem.tangent_changed = false;
+            amg_revision = problem.tangent_revision();
           }
         TrilinosWrappers::MPI::Vector rhs(owned_dofs, solid.communicator()),
           increment(owned_dofs, solid.communicator());

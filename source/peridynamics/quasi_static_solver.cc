@@ -283,7 +283,6 @@ namespace hfpd
         report.iterations = result.iterations;
         report.residual   = result.residual / scale;
       }
-    tangent_changed = false;
     return report;
   }
 
@@ -311,7 +310,7 @@ namespace hfpd
       {
         forces.update_broken_bonds();
         cache_valid      = false;
-        tangent_changed  = true;
+        ++tangent_revision_count;
         const auto scope = section(timer, "solid: detached nodes");
         update_frozen();
       }

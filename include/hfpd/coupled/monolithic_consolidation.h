@@ -120,6 +120,7 @@ namespace hfpd
     double solid_row_scale  = 1;
     bool   biot_assembled   = false;
     bool   jacobian_current = false;
+    unsigned int jacobian_revision = 0; // the tangent it was assembled for
   };
 } // namespace hfpd
 

@@ -29,6 +29,10 @@ namespace hfpd
 
     using Registry = PluginRegistry<PermeabilityLaw>;
 
+    /// The laws by name ('Fracture flow/Permeability law').
+    static Registry &
+    registry();
+
     /// The law registered under @p name; InputError listing the registered
     /// names if there is none.
     static std::unique_ptr<PermeabilityLaw>
@@ -37,12 +41,12 @@ namespace hfpd
 } // namespace hfpd
 
 /// Registers the law @p Class (default-constructible) under @p name at
-/// @p position in the list of laws.
+/// @p position in the list of laws (inside namespace hfpd, after the class).
 #define HFPD_REGISTER_PERMEABILITY_LAW(Class, position, name, description) \
   namespace                                                               \
   {                                                                       \
     const bool Class##_registered =                                       \
-      hfpd::PermeabilityLaw::Registry::instance().add(                    \
+      hfpd::PermeabilityLaw::registry().add(                    \
         {position, name, description, nullptr, []() {                     \
            return std::unique_ptr<hfpd::PermeabilityLaw>(                 \
              std::make_unique<Class>());                                  \

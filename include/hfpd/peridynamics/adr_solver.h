@@ -35,6 +35,7 @@ namespace hfpd
 
     QuasiStaticSolver<dim> &problem;
     std::vector<double>     density; // dim per owned node
+    unsigned int            density_revision = 0; // tangent it is for
   };
 } // namespace hfpd
 

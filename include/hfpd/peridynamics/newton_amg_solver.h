@@ -67,6 +67,7 @@ namespace hfpd
     IndexSet                                           owned_dofs;
     TrilinosWrappers::SparseMatrix                     matrix;
     std::unique_ptr<TrilinosWrappers::PreconditionAMG> amg;
+    unsigned int amg_revision = 0; // the tangent revision amg is built for
     std::vector<double>                                null_space;
     /// Column of DoF dim k + d (k a local node) in the matrix's local
     /// column numbering, -1 where node k couples to no owned node.

@@ -174,7 +174,6 @@ namespace hfpd
       return s_c;
     }
 
-    /// The tangent changed (bonds broke): preconditioners must be rebuilt.
     /// Nodes frozen by the detach rule, over all ranks.
     types::global_dof_index
     n_frozen() const
@@ -182,7 +181,15 @@ namespace hfpd
       return n_frozen_nodes;
     }
 
-    bool tangent_changed = true;
+    /// Counts the changes of the tangent (bonds broke). A solver that
+    /// keeps something built from the tangent (a preconditioner, a
+    /// factorisation) keeps the revision it was built for and rebuilds when
+    /// this differs; starts at 1, so that 0 means "never built".
+    unsigned int
+    tangent_revision() const
+    {
+      return tangent_revision_count;
+    }
 
     /// Optional timer ("solid: ..." sections).
     TimerOutput *timer = nullptr;
@@ -205,6 +212,7 @@ namespace hfpd
     std::vector<double>                    u, alpha_p, external;
     std::vector<bool>                      is_frozen;
     types::global_dof_index                n_frozen_nodes = 0;
+    unsigned int                           tangent_revision_count = 1;
     /// The internal force at the last u residual() evaluated (bitwise the
     /// same u, and no bond broken since): a coupling iteration asks for the
     /// residual at the u the previous solve ended with, under a new pore

@@ -115,10 +115,15 @@ namespace hfpd
     {}
 
     using Registry = PluginRegistry<SceneKind<dim>, const Parameters &>;
+
+    /// The kinds by name ('Scene/Kind').
+    static Registry &
+    registry();
   };
 } // namespace hfpd
 
-/// Registers the kind template @p Class (constructed from the Parameters)
+/// Registers the kind template @p Class (constructed from the Parameters;
+/// the macro stands inside namespace hfpd, after the class)
 /// under @p name at @p position in 'Scene/Kind''s list, in 2D and 3D;
 /// @p declare declares its own .prm subsection (or nullptr).
 #define HFPD_REGISTER_SCENE_KIND(Class, position, name, description, declare) \
@@ -128,7 +133,7 @@ namespace hfpd
     bool                                                                      \
     register_##Class()                                                        \
     {                                                                         \
-      return hfpd::SceneKind<dim>::Registry::instance().add(                  \
+      return hfpd::SceneKind<dim>::registry().add(                  \
         {position,                                                            \
          name,                                                                \
          description,                                                         \

@@ -54,11 +54,16 @@ namespace hfpd
     using Registry = PluginRegistry<ExactSolutionCheck<dim>,
                                     const Scene<dim> &,
                                     const Parameters &>;
+
+    /// The checks by name ('Verification/Exact solution'; 'none' is not
+    /// among them).
+    static Registry &
+    registry();
   };
 } // namespace hfpd
 
 /// Registers the check template @p Class (constructed from the Scene and
-/// the Parameters) under @p name at @p position in 'Verification/Exact
+/// the Parameters; the macro stands inside namespace hfpd, after the class) under @p name at @p position in 'Verification/Exact
 /// solution''s list, in 2D and 3D.
 #define HFPD_REGISTER_EXACT_SOLUTION_CHECK(Class, position, name, description) \
   namespace                                                                    \
@@ -67,7 +72,7 @@ namespace hfpd
     bool                                                                       \
     register_##Class()                                                         \
     {                                                                          \
-      return hfpd::ExactSolutionCheck<dim>::Registry::instance().add(          \
+      return hfpd::ExactSolutionCheck<dim>::registry().add(          \
         {position,                                                             \
          name,                                                                 \
          description,                                                          \
