@@ -256,7 +256,7 @@ namespace
     qs.force_state().dilatation(qs.displacement(), theta);
     qs.force_state().internal_force(qs.displacement(), theta, f);
     const double t_eval = max_over_ranks(eval_timer.wall_time());
-    if (solver == "adr" && cap > 0)
+    if (setup.prm.solid.solver == hfpd::SolidSolver::adr && cap > 0)
       setup.prm.solid.max_adr_iterations =
         std::max(1., std::floor(cap / (1.2 * t_eval)));
 

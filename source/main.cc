@@ -57,14 +57,14 @@ main(int argc, char **argv)
   ParameterHandler prm_handler;
   try
     {
+      hfpd::Parameters prm;
       if (argument == "--print-parameters")
         {
-          hfpd::Parameters::declare(prm_handler);
+          prm.add_parameters(prm_handler);
           if (root)
             hfpd::Parameters::print_documented(prm_handler, std::cout);
           return 0;
         }
-      hfpd::Parameters prm;
       prm.read(prm_handler, argument);
       if (prm.dimension == 2)
         hfpd::HydraulicFractureProblem<2>(prm, prm_handler, comm).run();

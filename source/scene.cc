@@ -125,7 +125,8 @@ namespace hfpd
       throw InputError("entry 'Peridynamics/Horizon ratio m' = " +
                        to_string(prm.peridynamics.horizon_ratio) +
                        " gives a horizon smaller than dx; m must be >= 1.");
-    partial_volumes = prm.peridynamics.volume_correction == "partial volume";
+    partial_volumes =
+      prm.peridynamics.volume_correction == VolumeCorrection::partial_volume;
     family_radius =
       horizon + (partial_volumes ? 0.5 * std::sqrt(double(dim)) * dx : 0.);
 
@@ -176,7 +177,8 @@ namespace hfpd
         const std::string entry = std::string("Flow boundary conditions/") +
                                   FlowBoundaryParameters::side_names[s] +
                                   "/Value";
-        flow_sides[s].prescribed_pressure = (side.type == "pressure");
+        flow_sides[s].prescribed_pressure =
+          (side.type == FlowBoundaryType::pressure);
         flow_sides[s].value =
           make_function<dim>(side.expression, entry, variables(dim), true);
         try
@@ -199,11 +201,13 @@ namespace hfpd
                                   FlowBoundaryParameters::side_names[s] +
                                   "/Value";
         solid_sides[s].type = side.type;
-        if (side.type == "displacement" || side.type == "traction")
+        if (side.type == SolidBoundaryType::displacement ||
+            side.type == SolidBoundaryType::traction)
           solid_sides[s].value = make_function<dim>(
             side.expression, entry, variables(dim), true, dim);
-        anchored = anchored || side.type == "fixed" ||
-                   side.type == "roller" || side.type == "displacement";
+        anchored = anchored || side.type == SolidBoundaryType::fixed ||
+                   side.type == SolidBoundaryType::roller ||
+                   side.type == SolidBoundaryType::displacement;
       }
     if (needs_solid && !anchored)
       throw InputError(
@@ -239,7 +243,7 @@ namespace hfpd
               to_string(crack_pressure->value(Point<1>(t))) + " at t = " +
               to_string(t) + "; set it to 0.");
       }
-    if (prm.solid.pore_pressure_force == "finite element" &&
+    if (prm.solid.pore_pressure_force == PorePressureForce::finite_element &&
         prm.scene.kind != "consolidation")
       throw InputError("entry 'Solid/Pore pressure force' = finite element is "
                        "available in 'consolidation' scenes only (scene kind '" +
@@ -250,7 +254,7 @@ namespace hfpd
       throw InputError("Scene/Kind = pressure driven: the crack pressure acts "
                        "on an initial crack, but 'Cracks/Initial cracks' is "
                        "empty.");
-    if (prm.fracture.aperture_model == "from bonds" &&
+    if (prm.fracture.aperture_model == ApertureModel::from_bonds &&
         prm.scene.kind == "flow only")
       throw InputError("entry 'Fracture flow/Aperture model' = from bonds "
                        "needs a moving skeleton, but 'Scene/Kind' = flow "

@@ -22,7 +22,7 @@ struct FlowSetup
     coupling.update(flow.dof_handler(), nullptr);
   }
 
-  const hfpd::Parameters                          prm;
+  const hfpd::Parameters                         &prm;
   hfpd::Scene<2>                                  scene;
   dealii::parallel::distributed::Triangulation<2> tria;
   hfpd::DarcyFlow<2>                              flow;

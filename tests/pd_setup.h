@@ -62,7 +62,7 @@ struct PdSetup
     return -1;
   }
 
-  hfpd::Parameters                              prm;
+  const hfpd::Parameters                       &prm;
   hfpd::Scene<dim>                              scene;
   dealii::parallel::distributed::Triangulation<dim> tria;
   dealii::FE_Q<dim>                             fe;

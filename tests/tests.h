@@ -9,6 +9,7 @@
 
 #include <fstream>
 #include <iomanip>
+#include <list>
 #include <string>
 
 /// The file "output" that the test runner compares; written by rank 0 only,
@@ -23,12 +24,15 @@ initlog()
   return out;
 }
 
-/// Parameters from .prm text on top of the defaults.
-inline hfpd::Parameters
+/// Parameters from .prm text on top of the defaults. Parameters cannot be
+/// copied (a handler binds its members), so they are kept here until the
+/// test ends.
+inline const hfpd::Parameters &
 parameters_from(const std::string &text)
 {
-  dealii::ParameterHandler prm;
-  hfpd::Parameters         p;
+  static std::list<hfpd::Parameters> parsed;
+  dealii::ParameterHandler           prm;
+  hfpd::Parameters                  &p = parsed.emplace_back();
   p.read_from_string(prm, text);
   return p;
 }

@@ -108,7 +108,7 @@ namespace hfpd
     bool
     is_quiet() const
     {
-      return prm.output.screen == "quiet";
+      return prm.output.screen == ScreenOutput::quiet;
     }
 
     const Parameters                         &prm;

@@ -60,7 +60,7 @@ namespace hfpd
     /// z,) t) for the last two.
     struct SolidSide
     {
-      std::string                          type = "free";
+      SolidBoundaryType                    type = SolidBoundaryType::free;
       std::shared_ptr<FunctionParser<dim>> value;
     };
 

@@ -19,7 +19,8 @@ namespace hfpd
     , solid(solid)
     , prm(prm)
     , biot(flow.dof_handler())
-    , fe_pore_force(prm.solid.pore_pressure_force == "finite element")
+    , fe_pore_force(prm.solid.pore_pressure_force ==
+                    PorePressureForce::finite_element)
     , direct(solid.peridynamic_solid().communicator(),
              fe_pore_force ? SparseDirectMumps::Symmetry::symmetric_indefinite :
                              SparseDirectMumps::Symmetry::general)

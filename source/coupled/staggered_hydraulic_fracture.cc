@@ -19,7 +19,7 @@ namespace hfpd
     // The skeleton starts at rest: u^0 = u^{-1}.
     , u_previous(solid.displacement())
   {
-    if (prm.fluid_driven.coupling_scheme != "staggered")
+    if (prm.fluid_driven.coupling_scheme != CouplingScheme::staggered)
       flow.set_fixed_stress_compliance(drained_compliance(prm));
   }
 
@@ -74,8 +74,9 @@ namespace hfpd
     Report report;
     try
       {
-        const std::string &scheme = prm.fluid_driven.coupling_scheme;
-        if (scheme == "staggered" || scheme == "stabilised staggered")
+        const CouplingScheme scheme = prm.fluid_driven.coupling_scheme;
+        if (scheme == CouplingScheme::staggered ||
+            scheme == CouplingScheme::stabilised_staggered)
           {
             // Step 1 with the lagged volume change Q^T (u^n - u^{n-1}),
             // then step 2. Stabilised: beta M p^k with the extrapolated
@@ -83,7 +84,7 @@ namespace hfpd
             // left-hand side.
             solid.displacement_change(u_previous, du);
             biot.volume_change(du, volume);
-            if (scheme == "staggered")
+            if (scheme == CouplingScheme::staggered)
               report.flow =
                 flow.advance(time, dt, coupling, properties_changed, &volume);
             else
@@ -111,8 +112,8 @@ namespace hfpd
         const IndexSet &owned_p = flow.dof_handler().locally_owned_dofs();
         TrilinosWrappers::MPI::Vector r(owned_p, comm), r_old(owned_p, comm),
           relaxed(owned_p, comm);
-        if (prm.fluid_driven.extrapolate && p_previous.size() > 0 &&
-            !broke_last_step)
+        if (prm.fluid_driven.initial_guess == InitialGuess::extrapolated &&
+            p_previous.size() > 0 && !broke_last_step)
           {
             p_k = extrapolated_pressure(p_n);
             extrapolate_displacement(u_n);

@@ -9,7 +9,7 @@ namespace hfpd
     : c1(prm.fracture.c1)
     , c2(prm.fracture.c2)
     , aperture(prm.fracture.aperture)
-    , from_bonds(prm.fracture.aperture_model == "from bonds")
+    , from_bonds(prm.fracture.aperture_model == ApertureModel::from_bonds)
     , law(PermeabilityLaw::create(prm.fracture.permeability_law))
   {
     const auto  &m     = prm.material;
@@ -18,7 +18,7 @@ namespace hfpd
     // is K_s = K/(1 - alpha), K the drained bulk modulus, so the first term
     // is (alpha - n)(1 - alpha)/K; it vanishes for alpha = 1.
     double storage = m.storage_coefficient;
-    if (m.storage_model == "biot")
+    if (m.storage_model == StorageModel::biot)
       {
         const double K = m.youngs_modulus / (3. * (1. - 2. * m.poissons_ratio));
         storage        = (alpha - m.porosity) * (1. - alpha) / K +
@@ -28,7 +28,7 @@ namespace hfpd
       throw InputError(
         "entries 'Material/Permeability k_r' = 0 and a reservoir storage of 0 "
         "(from 'Storage model' = " +
-        m.storage_model +
+        name_of(m.storage_model) +
         "): the pressure of undamaged rock would be undetermined (a singular "
         "matrix). Give k_r > 0, or a storage s_r > 0 (n_r > 0 or alpha < 1 "
         "with 'biot', or 'Storage coefficient s_r' > 0 with 'given').");

@@ -87,7 +87,7 @@ namespace hfpd
           for (unsigned int i = 0; i < mass.m(); ++i)
             for (unsigned int j = 0; j < mass.n(); ++j)
               lumped_mass[j] += mass(i, j);
-          if (prm.time.storage_matrix == "lumped")
+          if (prm.time.storage_matrix == StorageMatrix::lumped)
             {
               mass = 0;
               for (unsigned int i = 0; i < mass.m(); ++i)
@@ -319,7 +319,7 @@ namespace hfpd
       // Nothing drives the flow (a dry scene): p = 0 exactly. A Krylov
       // solver would break down on the relative tolerance 0.
       x = 0;
-    else if (prm.linear_solver.type == "direct")
+    else if (prm.linear_solver.type == LinearSolverType::direct)
       {
         if (!direct)
           {
@@ -346,7 +346,7 @@ namespace hfpd
             Teuchos::ParameterList              ml_list;
             std::unique_ptr<Epetra_MultiVector> modes;
             data.set_parameters(ml_list, modes, system_matrix);
-            if (prm.linear_solver.type == "cg amg low memory")
+            if (prm.linear_solver.type == LinearSolverType::cg_amg_low_memory)
               {
                 // Plain (unsmoothed) aggregation keeps the prolongators at
                 // one entry per row and the coarse operators sparse; a
@@ -380,7 +380,7 @@ namespace hfpd
     catch (const SolverControl::NoConvergence &e)
       {
         std::ostringstream message;
-        message << "the pressure solver (" << prm.linear_solver.type
+        message << "the pressure solver (" << name_of(prm.linear_solver.type)
                 << ") did not converge at t = " << time << " s: residual "
                 << e.last_residual << " after " << e.last_step
                 << " iterations (tolerance "
@@ -394,9 +394,9 @@ namespace hfpd
         // AztecOO reports breakdowns (error codes) this way.
         std::ostringstream info;
         e.print_info(info);
-        throw NumericalError("the pressure solver (" + prm.linear_solver.type +
-                             ") failed at t = " + std::to_string(time) +
-                             " s: " + info.str());
+        throw NumericalError(
+          "the pressure solver (" + name_of(prm.linear_solver.type) +
+          ") failed at t = " + std::to_string(time) + " s: " + info.str());
       }
   }
 

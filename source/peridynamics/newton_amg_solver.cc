@@ -21,7 +21,8 @@ namespace hfpd
   template <int dim>
   NewtonAmgSolver<dim>::NewtonAmgSolver(QuasiStaticSolver<dim> &problem)
     : problem(problem)
-    , matrix_free(problem.parameters().solid.newton_operator == "matrix free")
+    , matrix_free(problem.parameters().solid.newton_operator ==
+                  NewtonOperator::matrix_free)
   {
     if (matrix_free)
       tangent = std::make_unique<OsbTangentOperator<dim>>(problem);
@@ -243,7 +244,8 @@ namespace hfpd
     list.set("coarse: type", "Amesos-KLU");
     list.set("coarse: max size", 2000);
     list.set("aggregation: threshold", 0.0);
-    if (problem.parameters().solid.multigrid_aggregation == "plain")
+    if (problem.parameters().solid.multigrid_aggregation ==
+        MultigridAggregation::plain)
       list.set("aggregation: damping factor", 0.);
     list.set("ML output", 0);
     list.set("PDE equations", dim);

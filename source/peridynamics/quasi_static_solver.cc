@@ -60,7 +60,7 @@ namespace hfpd
     u.assign(dim * solid.n_local_nodes(), 0.);
     alpha_p.assign(solid.n_local_nodes(), 0.);
     external.assign(dim * solid.n_owned_nodes(), 0.); // residual() before a solve
-    if (prm.solid.solver == "adr")
+    if (prm.solid.solver == SolidSolver::adr)
       adr = std::make_unique<AdrSolver<dim>>(*this);
     else
       newton = std::make_unique<NewtonAmgSolver<dim>>(*this);

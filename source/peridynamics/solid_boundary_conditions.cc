@@ -15,14 +15,16 @@ namespace hfpd
     const double layer = scene.solid_layer_thickness + 1e-8 * scene.dx;
     for (unsigned int s = 0; s < 2 * dim; ++s)
       {
-        const std::string &type = scene.solid_sides[s].type;
-        has_traction            = has_traction || type == "traction";
-        if (type != "fixed" && type != "roller" && type != "displacement")
+        const SolidBoundaryType type = scene.solid_sides[s].type;
+        has_traction = has_traction || type == SolidBoundaryType::traction;
+        if (type != SolidBoundaryType::fixed &&
+            type != SolidBoundaryType::roller &&
+            type != SolidBoundaryType::displacement)
           continue;
         for (std::size_t i = 0; i < n; ++i)
           if (on_side(i, s, layer))
             for (unsigned int d = 0; d < dim; ++d)
-              if (type != "roller" || d == s / 2)
+              if (type != SolidBoundaryType::roller || d == s / 2)
                 constrained[dim * i + d] = true;
       }
   }
@@ -50,13 +52,14 @@ namespace hfpd
     for (unsigned int s = 0; s < 2 * dim; ++s)
       {
         const auto &side = scene.solid_sides[s];
-        if (side.type == "fixed" || side.type == "roller")
+        if (side.type == SolidBoundaryType::fixed ||
+            side.type == SolidBoundaryType::roller)
           for (std::size_t i = 0; i < n; ++i)
             if (on_side(i, s, layer))
               for (unsigned int d = 0; d < dim; ++d)
-                if (side.type == "fixed" || d == s / 2)
+                if (side.type == SolidBoundaryType::fixed || d == s / 2)
                   value[dim * i + d] = 0;
-        if (side.type == "displacement")
+        if (side.type == SolidBoundaryType::displacement)
           {
             side.value->set_time(t);
             for (std::size_t i = 0; i < n; ++i)
@@ -64,7 +67,7 @@ namespace hfpd
                 for (unsigned int d = 0; d < dim; ++d)
                   value[dim * i + d] = side.value->value(solid.position[i], d);
           }
-        if (side.type == "traction")
+        if (side.type == SolidBoundaryType::traction)
           {
             side.value->set_time(t);
             const double tiny = 1e-8 * scene.dx;

@@ -20,12 +20,12 @@ namespace hfpd
     if (prm.scene.kind != "consolidation")
       throw InputError("entry 'Verification/Exact solution' = '1d "
                        "consolidation' needs 'Scene/Kind' = consolidation.");
-    if (m.storage_model != "given" || !(S > 0))
+    if (m.storage_model != StorageModel::given || !(S > 0))
       throw InputError("entry 'Verification/Exact solution' = '1d "
                        "consolidation' uses the storage S of Eqs. 4.1-4.2: "
                        "set 'Material/Storage model' = given and 'Storage "
                        "coefficient s_r' > 0.");
-    if (scene.solid_sides[0].type != "traction" ||
+    if (scene.solid_sides[0].type != SolidBoundaryType::traction ||
         !scene.flow_sides[0].prescribed_pressure)
       throw InputError("entry 'Verification/Exact solution' = '1d "
                        "consolidation': the column is loaded and drained on "

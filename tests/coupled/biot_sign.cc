@@ -21,7 +21,7 @@ using namespace dealii;
 double
 centre_pressure(const std::string &text, const double dt)
 {
-  const hfpd::Parameters prm = parameters_from(text);
+  const hfpd::Parameters &prm = parameters_from(text);
   hfpd::Scene<2>         scene(prm);
   parallel::distributed::Triangulation<2> tria(MPI_COMM_WORLD);
   scene.create_mesh(tria);

@@ -13,7 +13,7 @@ main(int argc, char **argv)
 {
   Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
   std::ofstream                   &log = initlog();
-  const hfpd::Parameters           prm = parameters_from(
+  const hfpd::Parameters          &prm = parameters_from(
     "subsection Scene\n set Kind = consolidation\nend\n"
     "subsection Geometry\n set Upper right corner = 10, 1\n"
     " set Grid spacing dx = 0.5\nend\n"

@@ -12,7 +12,7 @@ main(int argc, char **argv)
 {
   dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
   std::ofstream                           &log = initlog();
-  const hfpd::Parameters                   prm = parameters_from(
+  const hfpd::Parameters                  &prm = parameters_from(
     "subsection Material\n set Biot coefficient alpha = 0.8\n"
                       " set Porosity n_r = 0.2\n set Permeability k_r = 1e-15\n"
                       " set Fluid bulk modulus K_w = 2e9\n set Young's modulus E = 3e9\n"

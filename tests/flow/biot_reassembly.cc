@@ -21,7 +21,7 @@ main(int argc, char **argv)
 {
   Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
   std::ofstream                   &log = initlog();
-  const hfpd::Parameters           prm = parameters_from(
+  const hfpd::Parameters          &prm = parameters_from(
     "subsection Geometry\n set Upper right corner = 0.4, 0.4\n"
               " set Grid spacing dx = 0.02\nend\n"
               "subsection Material\n set Biot coefficient alpha = 0.8\nend\n");

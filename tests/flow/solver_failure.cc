@@ -11,7 +11,7 @@ main(int argc, char **argv)
 {
   Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
   std::ofstream                   &log = initlog();
-  const hfpd::Parameters           prm =
+  const hfpd::Parameters          &prm =
     parameters_from("subsection Geometry\n set Grid spacing dx = 0.05\nend\n"
                     "subsection Flow boundary conditions\n subsection Left\n"
                     "  set Type = pressure\n  set Value = 1e6\n end\nend\n"

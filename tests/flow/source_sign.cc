@@ -15,7 +15,7 @@ check(std::ofstream     &log,
       const std::string &storage,
       const std::string &solver = "cg amg")
 {
-  const hfpd::Parameters prm = parameters_from(
+  const hfpd::Parameters &prm = parameters_from(
     "subsection Geometry\n set Upper right corner = 1, 1\n"
     " set Grid spacing dx = 0.05\nend\n"
     "subsection Material\n set Permeability k_r = 1e-12\n"

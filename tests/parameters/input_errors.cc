@@ -12,7 +12,7 @@ try_input(std::ofstream &log, const std::string &what, const std::string &text)
   log << "* " << what << std::endl;
   try
     {
-      const hfpd::Parameters prm = parameters_from(text);
+      const hfpd::Parameters &prm = parameters_from(text);
       if (prm.dimension == 2)
         hfpd::Scene<2> scene(prm);
       else

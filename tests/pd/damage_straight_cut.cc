@@ -34,7 +34,7 @@ check(std::ofstream &log, const double m)
 {
   const double dx = 0.01;
   // The crack runs along y = 0.255, half a cell above the grid line 0.25.
-  const hfpd::Parameters prm = parameters_from(
+  const hfpd::Parameters &prm = parameters_from(
     "subsection Geometry\n set Lower left corner = 0, 0\n"
     " set Upper right corner = 1, 0.5\n set Grid spacing dx = 0.01\nend\n"
     "subsection Peridynamics\n set Horizon ratio m = " +

@@ -1,0 +1,35 @@
+// hfpd: the "Fracture flow" subsection that DamagePermeabilityCoupling reads:
+// the damage thresholds of the zones and the crack aperture and permeability.
+#ifndef hfpd_coupling_fracture_flow_parameters_h
+#define hfpd_coupling_fracture_flow_parameters_h
+
+#include <deal.II/base/parameter_handler.h>
+
+#include <string>
+
+namespace hfpd
+{
+  using dealii::ParameterHandler;
+
+  /// Where an element's crack aperture comes from.
+  enum class ApertureModel
+  {
+    given,
+    from_bonds
+  };
+
+  struct FractureFlowParameters
+  {
+    /// A registered law's name: an open list, so kept by name.
+    std::string   permeability_law = "cubic law";
+    double        aperture         = 3e-5;
+    ApertureModel aperture_model   = ApertureModel::given;
+    double        c1               = 0.2;
+    double        c2               = 0.35;
+
+    void
+    add_parameters(ParameterHandler &prm);
+  };
+} // namespace hfpd
+
+#endif

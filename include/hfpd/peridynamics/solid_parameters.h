@@ -1,0 +1,79 @@
+// hfpd: the subsections that the peridynamic solid reads: "Peridynamics"
+// (the horizon and the bond quadrature) and "Solid" (failure, loads and the
+// quasi-static solver).
+#ifndef hfpd_peridynamics_solid_parameters_h
+#define hfpd_peridynamics_solid_parameters_h
+
+#include <deal.II/base/parameter_handler.h>
+
+#include <string>
+
+namespace hfpd
+{
+  using dealii::ParameterHandler;
+
+  /// How a neighbour's volume enters the bond sums.
+  enum class VolumeCorrection
+  {
+    none,
+    partial_volume
+  };
+
+  struct PeridynamicParameters
+  {
+    double           horizon_ratio     = 3;
+    VolumeCorrection volume_correction = VolumeCorrection::none;
+
+    void
+    add_parameters(ParameterHandler &prm);
+  };
+
+  /// The quasi-static solver of the solid.
+  enum class SolidSolver
+  {
+    newton_amg,
+    adr
+  };
+
+  /// How 'newton amg' applies the tangent in its CG.
+  enum class NewtonOperator
+  {
+    matrix_free,
+    assembled
+  };
+
+  /// The prolongators of the solid's multigrid.
+  enum class MultigridAggregation
+  {
+    smoothed,
+    plain
+  };
+
+  /// How the pore pressure loads the skeleton.
+  enum class PorePressureForce
+  {
+    peridynamic,
+    finite_element
+  };
+
+  struct SolidParameters
+  {
+    double               critical_stretch = 0; // 0: from Gc
+    std::string          body_force;
+    SolidSolver          solver                = SolidSolver::newton_amg;
+    NewtonOperator       newton_operator       = NewtonOperator::matrix_free;
+    MultigridAggregation multigrid_aggregation = MultigridAggregation::smoothed;
+    PorePressureForce    pore_pressure_force   = PorePressureForce::peridynamic;
+    double               residual_tolerance    = 1e-8;
+    unsigned int         max_newton_iterations = 10;
+    unsigned int         max_adr_iterations    = 2000000;
+    unsigned int         max_cascade_rounds    = 500;
+    double               detach_damage         = 0.7;
+    unsigned int         max_cg_iterations     = 2000;
+
+    void
+    add_parameters(ParameterHandler &prm);
+  };
+} // namespace hfpd
+
+#endif

@@ -1,0 +1,85 @@
+#include <hfpd/flow/flow_parameters.h>
+#include <hfpd/selection_parameter.h>
+
+namespace hfpd
+{
+  using dealii::Patterns::Double;
+  using dealii::Patterns::Integer;
+
+  namespace
+  {
+    const SelectionNames<LinearSolverType> linear_solver_type_names = {
+      {LinearSolverType::cg_amg, "cg amg"},
+      {LinearSolverType::cg_amg_low_memory, "cg amg low memory"},
+      {LinearSolverType::direct, "direct"}};
+  } // namespace
+
+  const std::string &
+  name_of(const LinearSolverType type)
+  {
+    return name_in(linear_solver_type_names, type);
+  }
+
+  void
+  TimeParameters::add_parameters(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Time");
+    prm.add_parameter("End time", end_time, "End of the run [s].", Double(0));
+    prm.add_parameter("Time step",
+                      time_step,
+                      "Time step dt [s]; steps are shortened to land "
+                      "exactly on sample and verification times.",
+                      Double(1e-300));
+    prm.add_parameter("Refined time step",
+                      refined_time_step,
+                      "If > 0: the time step after 'Refine after' [s], to "
+                      "resolve an event (crack initiation) finely after a "
+                      "coarse approach.",
+                      Double(0));
+    prm.add_parameter("Refine after",
+                      refine_after,
+                      "Time from which 'Refined time step' is used [s].",
+                      Double(0));
+    prm.add_parameter("Theta",
+                      theta,
+                      "Theta of the time scheme (Eq. 3.3.2): 1 implicit "
+                      "Euler (safe), 0.5 Crank-Nicolson (oscillates after "
+                      "sudden loads).",
+                      Double(0.5, 1));
+    add_selection(
+      prm,
+      "Storage matrix",
+      storage_matrix,
+      "'consistent': S = int N^T s N as in the paper (Eq. 3.1.4); 'lumped': "
+      "its row sums on the diagonal, which keeps p between its boundary and "
+      "initial values where storage dominates (nearly impermeable rock next "
+      "to a crack, small dt), at the price of a little more smearing.",
+      SelectionNames<StorageMatrix>{{StorageMatrix::consistent, "consistent"},
+                                    {StorageMatrix::lumped, "lumped"}});
+    prm.leave_subsection();
+  }
+
+  void
+  LinearSolverParameters::add_parameters(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Linear solver");
+    add_selection(prm,
+                  "Type",
+                  type,
+                  "'cg amg': Trilinos CG preconditioned by ML smoothed-"
+                  "aggregation multigrid (fastest); 'cg amg low memory': "
+                  "unsmoothed aggregation with a W-cycle (about 15 % less "
+                  "memory, more CG iterations); 'direct': Trilinos "
+                  "Amesos (KLU) sparse direct solver, for small problems.",
+                  linear_solver_type_names);
+    prm.add_parameter("Relative tolerance",
+                      relative_tolerance,
+                      "CG stops when |r| <= tolerance |b|.",
+                      Double(1e-16, 1));
+    prm.add_parameter("Maximum iterations",
+                      max_iterations,
+                      "CG iterations before the run stops with an error.",
+                      Integer(1));
+    prm.leave_subsection();
+  }
+} // namespace hfpd

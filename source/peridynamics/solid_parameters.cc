@@ -1,0 +1,144 @@
+#include <hfpd/peridynamics/solid_parameters.h>
+#include <hfpd/selection_parameter.h>
+
+namespace hfpd
+{
+  using dealii::Patterns::Anything;
+  using dealii::Patterns::Double;
+  using dealii::Patterns::Integer;
+
+  void
+  PeridynamicParameters::add_parameters(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Peridynamics");
+    prm.add_parameter("Horizon ratio m",
+                      horizon_ratio,
+                      "m-ratio delta/dx: the horizon delta = m dx. Families "
+                      "hold every node within delta (28 neighbours at m = 3 "
+                      "in 2D).",
+                      Double(1.0, 10.0));
+    add_selection(
+      prm,
+      "Volume correction",
+      volume_correction,
+      "How a neighbour's volume enters the bond sums. none: the whole "
+      "volume V_j of every node within delta (the paper's quadrature). "
+      "partial volume: V_j times the fraction of the node's cell (the "
+      "dx-box centred on it) that lies inside the horizon ball, so that "
+      "families reach delta + sqrt(dim) dx/2. At "
+      "m = 3 it lowers the patch-test errors from 0.4-1.6 % to 0.2-0.8 % in "
+      "2D and from 5-8 % to 0.02 % in 3D, for 1.6x (2D) and 2.1x (3D) the "
+      "bonds (doc/verification.md).",
+      SelectionNames<VolumeCorrection>{{VolumeCorrection::none, "none"},
+                                       {VolumeCorrection::partial_volume,
+                                        "partial volume"}});
+    prm.leave_subsection();
+  }
+
+  void
+  SolidParameters::add_parameters(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Solid");
+    prm.add_parameter("Critical stretch s_c",
+                      critical_stretch,
+                      "Bonds stretched beyond s_c break. 0: from Gc, "
+                      "s_c = sqrt(5 pi Gc/(12 E delta)) in plane strain "
+                      "(paper Eq. 1.13.2 with the factor pi of erratum E1), "
+                      "sqrt(5 Gc/(6 E delta)) in 3D.",
+                      Double(0));
+    prm.add_parameter("Body force",
+                      body_force,
+                      "Body force per unit volume, 'bx, by[, bz]' [N/m^3]; "
+                      "empty: none.",
+                      Anything());
+    add_selection(
+      prm,
+      "Solver",
+      solver,
+      "'newton amg': Newton on the linearised OSB tangent (Sarego et al. "
+      "2016), CG preconditioned by ML multigrid with the rigid-body modes; "
+      "'adr': adaptive dynamic relaxation (Kilic and Madenci 2010), the "
+      "paper's method, much slower.",
+      SelectionNames<SolidSolver>{{SolidSolver::newton_amg, "newton amg"},
+                                  {SolidSolver::adr, "adr"}});
+    add_selection(
+      prm,
+      "Newton operator",
+      newton_operator,
+      "How 'newton amg' applies the tangent K in its CG. 'matrix free': K v "
+      "= -F(v) by a force evaluation (the linearised force is linear in u), "
+      "and the multigrid is built on K's bond part alone, which couples each "
+      "node to its family (delta) instead of 2 delta: a seventh of the "
+      "entries and memory. 'assembled': the whole 2-delta tangent as a "
+      "Trilinos matrix for both. Same solution to the CG tolerance; "
+      "doc/benchmarks.md compares the two.",
+      SelectionNames<NewtonOperator>{{NewtonOperator::matrix_free,
+                                      "matrix free"},
+                                     {NewtonOperator::assembled, "assembled"}});
+    add_selection(
+      prm,
+      "Multigrid aggregation",
+      multigrid_aggregation,
+      "The prolongators of the solid's ML multigrid. 'smoothed': smoothed "
+      "aggregation (ML's default damping 4/3). 'plain': the tentative "
+      "prolongators alone (damping 0), which keeps the hierarchy smaller: "
+      "at 160k nodes in 2D 10 % less peak memory and half the set-up time, "
+      "for 1.8x the CG iterations; slower on coupled scenes, whose inexact "
+      "solves need more iterations (doc/benchmarks.md).",
+      SelectionNames<MultigridAggregation>{
+        {MultigridAggregation::smoothed, "smoothed"},
+        {MultigridAggregation::plain, "plain"}});
+    add_selection(
+      prm,
+      "Pore pressure force",
+      pore_pressure_force,
+      "How the pore pressure loads the skeleton. 'peridynamic': the paper's "
+      "pore-pressure state (Eq. 1.17, d alpha p on all bonds; a broken bond "
+      "carries the crack pressure), needed wherever cracks open. 'finite "
+      "element': Q p, the transpose of the fluid's coupling term (Eq. "
+      "3.1.2), work-conjugate with it; 'consolidation' scenes only. Near "
+      "boundaries the peridynamic force, truncated with the families, is "
+      "not the adjoint of Q: doc/verification.md shows what that costs in "
+      "Ex. 1.",
+      SelectionNames<PorePressureForce>{
+        {PorePressureForce::peridynamic, "peridynamic"},
+        {PorePressureForce::finite_element, "finite element"}});
+    prm.add_parameter("Residual tolerance",
+                      residual_tolerance,
+                      "Both solvers stop when |r| <= tolerance |r_0|, r the "
+                      "nodal force residual and r_0 the residual of the "
+                      "prescribed displacements alone (the load to carry).",
+                      Double(1e-15, 1));
+    prm.add_parameter("Maximum Newton iterations",
+                      max_newton_iterations,
+                      "Newton steps per solve before the run stops with an "
+                      "error.",
+                      Integer(1));
+    prm.add_parameter("Maximum ADR iterations",
+                      max_adr_iterations,
+                      "ADR iterations per solve before the run stops with "
+                      "an error.",
+                      Integer(1));
+    prm.add_parameter(
+      "Detach damage",
+      detach_damage,
+      "A node whose damage (the broken share of its weighted family, Eq. "
+      "1.13.4) reaches this value is frozen like a detached node: with so "
+      "few bonds left its linearised OSB stiffness is not positive, and the "
+      "Newton tangent turns singular (doc/theory.md section 8). 1: only "
+      "nodes cut off from every support are frozen.",
+      Double(0, 1));
+    prm.add_parameter("Maximum cascade rounds",
+                      max_cascade_rounds,
+                      "Solve - break - solve rounds in one step. When the "
+                      "cap is hit the step is accepted with the bonds that "
+                      "still exceed s_c, and the run says so.",
+                      Integer(1));
+    prm.add_parameter("Maximum CG iterations",
+                      max_cg_iterations,
+                      "CG iterations per Newton step before the run stops "
+                      "with an error.",
+                      Integer(1));
+    prm.leave_subsection();
+  }
+} // namespace hfpd

@@ -1,0 +1,179 @@
+#include <hfpd/scene_parameters.h>
+#include <hfpd/selection_parameter.h>
+
+namespace hfpd
+{
+  using dealii::Patterns::Anything;
+  using dealii::Patterns::Double;
+  using dealii::Patterns::Selection;
+
+  const std::vector<std::string> &
+  scene_kinds()
+  {
+    // The selection is by name so that later scene kinds are added here
+    // and in HydraulicFractureProblem::run() without renumbering anything.
+    static const std::vector<std::string> kinds = {"flow only",
+                                                   "consolidation",
+                                                   "pressure driven",
+                                                   "fluid driven"};
+    return kinds;
+  }
+
+  void
+  SceneParameters::add_parameters(ParameterHandler &prm)
+  {
+    std::string kinds;
+    for (const auto &name : scene_kinds())
+      kinds += (kinds.empty() ? "" : "|") + name;
+
+    prm.enter_subsection("Scene");
+    prm.add_parameter("Kind",
+                      kind,
+                      "Which physics the scene solves. 'flow only': Darcy "
+                      "flow of the pore fluid in a fixed (possibly cracked) "
+                      "skeleton; cracks enter through PD damage. "
+                      "'consolidation': the PD skeleton and the pore fluid "
+                      "coupled both ways (Biot), solved monolithically (u-p, "
+                      "theta scheme, paper Sect. 3.4.1); no bonds break. "
+                      "'pressure driven': a prescribed crack pressure, the "
+                      "fluid seeping into the rock, and the quasi-static PD "
+                      "solid breaking bonds (paper Sect. 4.3). 'fluid "
+                      "driven': injection drives the crack; the staggered "
+                      "scheme of paper Sect. 3.4.3 (the flow step with the "
+                      "skeleton's lagged volume change, then the solid with "
+                      "bond breaking, then damage, zones and aperture).",
+                      Selection(kinds));
+    prm.add_parameter("Output directory",
+                      output_directory,
+                      "Folder for VTU/PVD files, CSV files and "
+                      "used_parameters.prm (created if missing).",
+                      Anything());
+    prm.leave_subsection();
+  }
+
+  void
+  GeometryParameters::add_parameters(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Geometry");
+    prm.add_parameter("Lower left corner",
+                      lower_left,
+                      "Corner of the box with the smallest coordinates, "
+                      "'x, y' in 2D or 'x, y, z' in 3D [m].",
+                      Anything());
+    prm.add_parameter("Upper right corner",
+                      upper_right,
+                      "Corner of the box with the largest coordinates [m].",
+                      Anything());
+    prm.add_parameter("Grid spacing dx",
+                      grid_spacing,
+                      "Uniform spacing of the Q1 mesh and of the PD nodes "
+                      "[m]; must divide every side of the box.",
+                      Double(1e-12));
+    prm.leave_subsection();
+  }
+
+  void
+  CrackParameters::add_parameters(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Cracks");
+    const std::string format =
+      " Segments are separated by ';', a segment is 'x1, y1 : x2, y2' [m]. "
+      "Bonds crossing a segment start broken. In 3D a segment is extruded "
+      "through the whole z range. A node exactly on a segment counts as "
+      "lying on its left (counter-clockwise) side; scenes usually place "
+      "cracks half a cell off the grid lines for symmetry.";
+    prm.add_parameter("Initial cracks",
+                      initial_cracks,
+                      "Initial (pre-existing) cracks." + format,
+                      Anything());
+    prm.add_parameter("Natural cracks",
+                      natural_cracks,
+                      "Natural cracks (pre-broken like initial cracks; kept "
+                      "apart for output and later fluid-driven scenes)." +
+                        format,
+                      Anything());
+    prm.leave_subsection();
+  }
+
+  void
+  FlowBoundaryParameters::add_parameters(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Flow boundary conditions");
+    for (unsigned int s = 0; s < side_names.size(); ++s)
+      {
+        prm.enter_subsection(side_names[s]);
+        add_selection(prm,
+                      "Type",
+                      sides[s].type,
+                      "'pressure': prescribed pore pressure; 'flux': "
+                      "prescribed inflow per unit area (0 = impermeable).",
+                      SelectionNames<FlowBoundaryType>{
+                        {FlowBoundaryType::flux, "flux"},
+                        {FlowBoundaryType::pressure, "pressure"}});
+        prm.add_parameter("Value",
+                          sides[s].expression,
+                          "Pressure [Pa] or inflow [m/s] as a function of "
+                          "x, y (z in 3D) and t, in muparser syntax.",
+                          Anything());
+        prm.leave_subsection();
+      }
+    prm.leave_subsection();
+  }
+
+  void
+  SolidBoundaryParameters::add_parameters(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Solid boundary conditions");
+    prm.add_parameter(
+      "Layer thickness",
+      layer_thickness,
+      "Displacement conditions act on every node within this distance of "
+      "their side [m]; 0: the boundary nodes only. A layer 2 delta thick "
+      "removes the PD surface effect from the free interior.",
+      Double(0));
+    for (unsigned int s = 0; s < sides.size(); ++s)
+      {
+        prm.enter_subsection(box_side_names[s]);
+        add_selection(
+          prm,
+          "Type",
+          sides[s].type,
+          "'free': no condition; 'fixed': u = 0; 'roller': normal "
+          "displacement 0, tangential free; 'displacement': u = Value; "
+          "'traction': Value is the traction vector [Pa], applied as nodal "
+          "forces on the boundary nodes.",
+          SelectionNames<SolidBoundaryType>{
+            {SolidBoundaryType::free, "free"},
+            {SolidBoundaryType::fixed, "fixed"},
+            {SolidBoundaryType::roller, "roller"},
+            {SolidBoundaryType::displacement, "displacement"},
+            {SolidBoundaryType::traction, "traction"}});
+        prm.add_parameter("Value",
+                          sides[s].expression,
+                          "For 'displacement' [m] and 'traction' [Pa]: one "
+                          "function of x, y (z in 3D) and t per component, "
+                          "separated by ';'.",
+                          Anything());
+        prm.leave_subsection();
+      }
+    prm.leave_subsection();
+  }
+
+  void
+  InjectionParameters::add_parameters(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Injection");
+    prm.add_parameter("Points",
+                      points,
+                      "Injection points separated by ';', each 'x, y' (or "
+                      "'x, y, z') [m].",
+                      Anything());
+    prm.add_parameter("Rates",
+                      rates,
+                      "One rate per point separated by ';', each a function "
+                      "of t [m^3/s; m^2/s per unit thickness in 2D]. "
+                      "Positive rates inject fluid.",
+                      Anything());
+    prm.leave_subsection();
+  }
+} // namespace hfpd
