@@ -51,17 +51,15 @@ namespace hfpd
     // communicator would print a warning whenever an input error unwinds.
     , timer(pcout, TimerOutput::never, TimerOutput::wall_times)
     , scene(prm)
-    , kind(SceneKind<dim>::registry().create(prm.scene.kind,
-                                                       "scene kind",
-                                                       prm))
+    , kind(SceneKind<dim>::registry().create(prm.scene.kind, prm))
     , tria(comm)
     , flow(scene, prm, tria)
     , coupling(prm)
   {
-    kind->check(scene);
+    kind->check(scene, prm);
     if (prm.verification.exact_solution != "none")
       check = ExactSolutionCheck<dim>::registry().create(
-        prm.verification.exact_solution, "exact solution", scene, prm);
+        prm.verification.exact_solution, scene, prm);
   }
 
   // @sect4{Set-up: mesh, DoFs, PD nodes and families, element properties}
@@ -298,7 +296,7 @@ namespace hfpd
   bool
   HydraulicFractureProblem<dim>::is_quiet() const
   {
-    return prm.output.screen == "quiet";
+    return prm.output.screen == ScreenOutput::quiet;
   }
 
   template class HydraulicFractureProblem<2>;

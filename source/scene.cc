@@ -125,7 +125,8 @@ namespace hfpd
       throw InputError("entry 'Peridynamics/Horizon ratio m' = " +
                        to_string(prm.peridynamics.horizon_ratio) +
                        " gives a horizon smaller than dx; m must be >= 1.");
-    partial_volumes = prm.peridynamics.volume_correction == "partial volume";
+    partial_volumes =
+      prm.peridynamics.volume_correction == VolumeCorrection::partial_volume;
     family_radius =
       horizon + (partial_volumes ? 0.5 * std::sqrt(double(dim)) * dx : 0.);
 
@@ -176,7 +177,8 @@ namespace hfpd
         const std::string entry = std::string("Flow boundary conditions/") +
                                   FlowBoundaryParameters::side_names[s] +
                                   "/Value";
-        flow_sides[s].prescribed_pressure = (side.type == "pressure");
+        flow_sides[s].prescribed_pressure =
+          (side.type == FlowBoundaryType::pressure);
         flow_sides[s].value =
           make_function<dim>(side.expression, entry, variables(dim), true);
         try
@@ -190,8 +192,6 @@ namespace hfpd
           }
       }
 
-    const bool needs_solid = prm.scene.kind != "flow only";
-    bool       anchored    = false;
     for (unsigned int s = 0; s < 2 * dim; ++s)
       {
         const auto       &side  = prm.solid_boundary.sides[s];
@@ -199,18 +199,11 @@ namespace hfpd
                                   FlowBoundaryParameters::side_names[s] +
                                   "/Value";
         solid_sides[s].type = side.type;
-        if (side.type == "displacement" || side.type == "traction")
+        if (side.type == SolidBoundaryType::displacement ||
+            side.type == SolidBoundaryType::traction)
           solid_sides[s].value = make_function<dim>(
             side.expression, entry, variables(dim), true, dim);
-        anchored = anchored || side.type == "fixed" ||
-                   side.type == "roller" || side.type == "displacement";
       }
-    if (needs_solid && !anchored)
-      throw InputError(
-        "Solid boundary conditions: scene kind '" + prm.scene.kind +
-        "' solves a quasi-static solid, which needs at least one side that "
-        "is 'fixed', 'roller' or 'displacement' (otherwise its rigid-body "
-        "motion is undetermined); all sides are 'free' or 'traction'.");
     solid_layer_thickness = prm.solid_boundary.layer_thickness;
     if (!prm.solid.body_force.empty())
       body_force = parse_point<dim>(prm.solid.body_force, "Solid/Body force");
@@ -239,22 +232,6 @@ namespace hfpd
               to_string(crack_pressure->value(Point<1>(t))) + " at t = " +
               to_string(t) + "; set it to 0.");
       }
-    if (prm.solid.pore_pressure_force == "finite element" &&
-        prm.scene.kind != "consolidation")
-      throw InputError("entry 'Solid/Pore pressure force' = finite element is "
-                       "available in 'consolidation' scenes only (scene kind '" +
-                       prm.scene.kind +
-                       "'): a Q1 pressure cannot push crack faces apart; use "
-                       "'peridynamic'.");
-    if (prm.scene.kind == "pressure driven" && initial_cracks.empty())
-      throw InputError("Scene/Kind = pressure driven: the crack pressure acts "
-                       "on an initial crack, but 'Cracks/Initial cracks' is "
-                       "empty.");
-    if (prm.fracture.aperture_model == "from bonds" &&
-        prm.scene.kind == "flow only")
-      throw InputError("entry 'Fracture flow/Aperture model' = from bonds "
-                       "needs a moving skeleton, but 'Scene/Kind' = flow "
-                       "only; use 'given', or a scene kind with a solid.");
 
     const auto points = split(prm.injection.points, ';');
     const auto rates  = split(prm.injection.rates, ';');
@@ -274,10 +251,6 @@ namespace hfpd
         source.rate = make_function<1>(rates[i], "Injection/Rates", "t", false);
         sources.push_back(source);
       }
-    if (prm.scene.kind == "fluid driven" && sources.empty())
-      throw InputError("Scene/Kind = fluid driven: injection drives the "
-                       "crack, but 'Injection/Points' is empty; give at "
-                       "least one point and its rate.");
 
     for (const auto &text : split(prm.output.probe_points, ';'))
       {
@@ -312,6 +285,18 @@ namespace hfpd
         throw InputError("entry 'Output/Sample times': " + to_string(t) +
                          " lies after 'Time/End time' = " +
                          to_string(prm.time.end_time) + ".");
+  }
+
+  template <int dim>
+  bool
+  Scene<dim>::solid_is_anchored() const
+  {
+    for (unsigned int s = 0; s < 2 * dim; ++s)
+      if (solid_sides[s].type == SolidBoundaryType::fixed ||
+          solid_sides[s].type == SolidBoundaryType::roller ||
+          solid_sides[s].type == SolidBoundaryType::displacement)
+        return true;
+    return false;
   }
 
   template <int dim>

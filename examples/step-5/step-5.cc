@@ -93,7 +93,7 @@ namespace hfpd
     // The front is looked for along the first initial crack; a scene
     // without one is refused before anything is written.
     void
-    check(const Scene<dim> &scene) const override
+    check_scene(const Scene<dim> &scene) const override
     {
       if (scene.initial_cracks.empty())
         throw InputError("Scene/Kind = diffusion front: the front runs "

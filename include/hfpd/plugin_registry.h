@@ -24,12 +24,32 @@
 
 namespace hfpd
 {
+  /// The names registered in @p category ("scene kind", "exact solution",
+  /// "permeability law"), in their positions' order, as "a|b|c" for a
+  /// Patterns::Selection. Without a template argument, so that a .prm
+  /// subsection can offer the names without including the interface.
+  std::string
+  registered_selection(const std::string &category);
+
+  /// Adds @p name at @p position to @p category (once, whatever the
+  /// dimensions it is registered for).
+  void
+  register_name(const std::string &category,
+                const unsigned int position,
+                const std::string &name);
+
   /// Variants of @p Interface, created from the arguments @p Args.
   template <typename Interface, typename... Args>
   class PluginRegistry
   {
   public:
     using Factory = std::function<std::unique_ptr<Interface>(Args...)>;
+
+    /// @p category names the variants in messages and in
+    /// registered_selection().
+    explicit PluginRegistry(const std::string &category)
+      : category(category)
+    {}
 
     struct Entry
     {
@@ -49,6 +69,7 @@ namespace hfpd
     bool
     add(Entry entry)
     {
+      register_name(category, entry.position, entry.name);
       const auto at = std::find_if(entries.begin(),
                                    entries.end(),
                                    [&](const Entry &e) {
@@ -104,14 +125,14 @@ namespace hfpd
           e.declare_parameters(prm);
     }
 
-    /// The variant @p name; InputError naming @p what (the entry that chose
-    /// it) and the allowed names if there is none.
+    /// The variant @p name; InputError naming the category and the allowed
+    /// names if there is none.
     std::unique_ptr<Interface>
-    create(const std::string &name, const std::string &what, Args... args) const
+    create(const std::string &name, Args... args) const
     {
       const Entry *e = find(name);
       if (!e)
-        throw InputError("unknown " + what + " '" + name +
+        throw InputError("unknown " + category + " '" + name +
                          "'; allowed: " + allowed() + ".");
       return e->factory(std::forward<Args>(args)...);
     }
@@ -126,6 +147,7 @@ namespace hfpd
       return nullptr;
     }
 
+    const std::string  category;
     std::vector<Entry> entries;
   };
 } // namespace hfpd

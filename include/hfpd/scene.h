@@ -40,6 +40,11 @@ namespace hfpd
     bool
     bond_is_cut(const Point<dim> &p, const Point<dim> &q) const;
 
+    /// Whether a side holds the solid ('fixed', 'roller' or
+    /// 'displacement'), so that its rigid-body motion is determined.
+    bool
+    solid_is_anchored() const;
+
     bool
     has_cracks() const
     {
@@ -60,7 +65,7 @@ namespace hfpd
     /// z,) t) for the last two.
     struct SolidSide
     {
-      std::string                          type = "free";
+      SolidBoundaryType                    type = SolidBoundaryType::free;
       std::shared_ptr<FunctionParser<dim>> value;
     };
 

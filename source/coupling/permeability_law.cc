@@ -5,13 +5,13 @@ namespace hfpd
   PermeabilityLaw::Registry &
   PermeabilityLaw::registry()
   {
-    static Registry laws;
+    static Registry laws("permeability law");
     return laws;
   }
 
   std::unique_ptr<PermeabilityLaw>
   PermeabilityLaw::create(const std::string &name)
   {
-    return registry().create(name, "permeability law");
+    return registry().create(name);
   }
 } // namespace hfpd

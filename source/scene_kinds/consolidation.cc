@@ -29,6 +29,12 @@ namespace hfpd
         return true;
       }
 
+      bool
+      accepts_fe_pore_force() const override
+      {
+        return true;
+      }
+
       void
       setup(SceneFields<dim> &f) override
       {

@@ -29,7 +29,7 @@ namespace hfpd
       {}
 
       void
-      check(const Scene<dim> &scene) const override
+      check_scene(const Scene<dim> &scene) const override
       {
         if (scene.sources.empty())
           throw InputError("Scene/Kind = fluid driven: injection drives the "
@@ -187,7 +187,7 @@ namespace hfpd
       void
       print_summary(ConditionalOStream &out) const override
       {
-        history->print(out, prm.output.screen != "quiet");
+        history->print(out, prm.output.screen != ScreenOutput::quiet);
       }
 
     private:

@@ -29,6 +29,15 @@ namespace hfpd
         : prm(prm)
       {}
 
+      void
+      check_scene(const Scene<dim> &scene) const override
+      {
+        if (scene.initial_cracks.empty())
+          throw InputError("Scene/Kind = pressure driven: the crack pressure "
+                           "acts on an initial crack, but 'Cracks/Initial "
+                           "cracks' is empty.");
+      }
+
       bool
       needs_solid() const override
       {

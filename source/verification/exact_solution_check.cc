@@ -6,7 +6,7 @@ namespace hfpd
   typename ExactSolutionCheck<dim>::Registry &
   ExactSolutionCheck<dim>::registry()
   {
-    static Registry checks;
+    static Registry checks("exact solution");
     return checks;
   }
 

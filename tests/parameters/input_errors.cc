@@ -1,10 +1,26 @@
 // Bad input is refused with a message that names the entry, the value and
 // what is allowed: unknown entries, malformed and out-of-range values, and
-// inconsistent scenes and materials.
+// inconsistent scenes and materials. Each case goes through what the
+// driver checks before anything is written: the scene, the scene kind's
+// and the exact-solution check's requirements, the coupling.
 #include <hfpd/coupling/damage_permeability_coupling.h>
 #include <hfpd/scene.h>
+#include <hfpd/scene_kinds/scene_kind.h>
+#include <hfpd/verification/exact_solution_check.h>
 
 #include "../tests.h"
+
+template <int dim>
+void
+check_scene(const hfpd::Parameters &prm)
+{
+  const hfpd::Scene<dim> scene(prm);
+  hfpd::SceneKind<dim>::registry().create(prm.scene.kind, prm)->check(scene,
+                                                                      prm);
+  if (prm.verification.exact_solution != "none")
+    hfpd::ExactSolutionCheck<dim>::registry().create(
+      prm.verification.exact_solution, scene, prm);
+}
 
 void
 try_input(std::ofstream &log, const std::string &what, const std::string &text)
@@ -12,11 +28,11 @@ try_input(std::ofstream &log, const std::string &what, const std::string &text)
   log << "* " << what << std::endl;
   try
     {
-      const hfpd::Parameters prm = parameters_from(text);
+      const hfpd::Parameters &prm = parameters_from(text);
       if (prm.dimension == 2)
-        hfpd::Scene<2> scene(prm);
+        check_scene<2>(prm);
       else
-        hfpd::Scene<3> scene(prm);
+        check_scene<3>(prm);
       hfpd::DamagePermeabilityCoupling<2> coupling(prm);
       log << "  accepted" << std::endl;
     }

@@ -30,16 +30,33 @@ namespace hfpd
     virtual ~SceneKind() = default;
 
     /// What the kind needs of the scene beyond Scene's own checks; throws
-    /// InputError (before anything is written).
-    virtual void
-    check(const Scene<dim> &) const
-    {}
+    /// InputError (before anything is written). First the checks that
+    /// follow from needs_solid() and uses_fe_pore_force(), then the kind's
+    /// own check_scene().
+    void
+    check(const Scene<dim> &scene, const Parameters &prm) const;
+
+    /// Whether the kind can apply 'Solid/Pore pressure force' = finite
+    /// element (a Q1 pressure pushes no crack faces apart, so only where
+    /// cracks do not open).
+    virtual bool
+    accepts_fe_pore_force() const
+    {
+      return false;
+    }
 
     /// Whether the scene solves a quasi-static solid (PD nodes everywhere,
     /// QuasiStaticSolver); without one, PD nodes exist only for cracks.
     virtual bool
     needs_solid() const = 0;
 
+  protected:
+    /// The kind's own requirements of the scene (InputError).
+    virtual void
+    check_scene(const Scene<dim> &) const
+    {}
+
+  public:
     /// Builds the kind's own solvers once the driver's fields are set up.
     /// The fields outlive the kind's use of them.
     virtual void

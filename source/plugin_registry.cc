@@ -1,0 +1,45 @@
+#include <hfpd/plugin_registry.h>
+
+#include <map>
+#include <utility>
+
+namespace hfpd
+{
+  namespace
+  {
+    /// category -> (position, name), sorted by position.
+    std::map<std::string, std::vector<std::pair<unsigned int, std::string>>> &
+    names()
+    {
+      static std::map<std::string,
+                      std::vector<std::pair<unsigned int, std::string>>>
+        all;
+      return all;
+    }
+  } // namespace
+
+  void
+  register_name(const std::string &category,
+                const unsigned int position,
+                const std::string &name)
+  {
+    auto &list = names()[category];
+    for (const auto &entry : list)
+      if (entry.second == name)
+        return;
+    const auto at =
+      std::find_if(list.begin(), list.end(), [&](const auto &entry) {
+        return entry.first > position;
+      });
+    list.insert(at, {position, name});
+  }
+
+  std::string
+  registered_selection(const std::string &category)
+  {
+    std::string s;
+    for (const auto &entry : names()[category])
+      s += (s.empty() ? "" : "|") + entry.second;
+    return s;
+  }
+} // namespace hfpd
