@@ -51,6 +51,9 @@ add_executable(hfpd ${CMAKE_SOURCE_DIR}/source/main.cc)
 target_link_libraries(hfpd hfpd_lib)
 deal_ii_setup_target(hfpd)
 
+# The tutorial steps (examples/step-N/), each a program on hfpd_lib.
+add_subdirectory(examples)
+
 enable_testing()
 add_subdirectory(tests)
 add_subdirectory(benchmarks)

@@ -1,0 +1,249 @@
+// step-3: consolidation, flow and solid in one system (paper Ex. 1).
+//
+// @sect3{Introduction}
+//
+// step-1 moved fluid through a skeleton that did not move; step-2 moved a
+// skeleton under a pressure that did not flow. This step couples the two
+// both ways: the paper's Ex. 1 (Sect. 4.1), the consolidation of a
+// saturated column. A column of length L is loaded suddenly by a
+// compressive traction P0 on its top face x = 0, where it also drains
+// (p = 0); its bottom x = L is fixed and impermeable, its sides are
+// rollers and impermeable. At t = 0+ the fluid has had no time to leave,
+// so it carries most of the load: p = v P0 inside (the undrained
+// response). Then the fluid escapes through the top, the pressure falls
+// and the column settles; Eqs. 4.1-4.2 give p(x, t) and u(x, t) exactly
+// (with errata E6 and E7).
+//
+// Two terms couple the fields (doc/theory.md section 7):
+// - the pore pressure pushes on the skeleton, the force -Q p in the solid's
+//   equation (here the finite element form Q p, 'Solid/Pore pressure force
+//   = finite element', which makes the system symmetric);
+// - the skeleton's volume change makes room for fluid, the term
+//   Q^T (u^{n+1} - u^n) in the fluid's mass balance, Q the FE coupling
+//   matrix of Eq. 3.1.2.
+//
+// The fluid equation alone is stiff against the solid's here (a strongly
+// coupled problem), so hfpd solves both in one system per step, the
+// monolithic u-p scheme of Sect. 3.4.1 (Eq. 3.2.2):
+//
+//     [ K     -Q              ] [du]   [ r_u ]
+//     [ Q^T    S + theta dt H ] [dp] = [ r_p ],
+//
+// K the linearised OSB tangent of the PD solid, factorised by MUMPS.
+// MonolithicConsolidation assembles and solves it; this step shows how the
+// pieces it needs are made, and drives it.
+//
+// @sect3{Include files}
+#include <deal.II/base/conditional_ostream.h>
+#include <deal.II/base/mpi.h>
+#include <deal.II/distributed/tria.h>
+
+#include <hfpd/coupled/monolithic_consolidation.h>
+#include <hfpd/coupling/damage_permeability_coupling.h>
+#include <hfpd/flow/darcy_flow.h>
+#include <hfpd/parameters.h>
+#include <hfpd/peridynamics/peridynamic_solid.h>
+#include <hfpd/peridynamics/quasi_static_solver.h>
+#include <hfpd/point_evaluator.h>
+#include <hfpd/scene.h>
+#include <hfpd/verification/one_dimensional_consolidation.h>
+
+#include <cmath>
+#include <iomanip>
+#include <iostream>
+#include <memory>
+
+namespace Step3
+{
+  using namespace dealii;
+  using namespace hfpd;
+
+  // @sect3{The <code>Consolidation</code> class}
+  //
+  // The same members as in step-1, plus the solid's equilibrium solver and
+  // the coupled scheme. Both take references to objects that must be set
+  // up first (the solid's families, the flow's DoFs), hence the pointers.
+  // The exact solution is an object too: it reads the material and the
+  // column's length from the parameters and the scene.
+  template <int dim>
+  class Consolidation
+  {
+  public:
+    Consolidation(const Parameters &prm);
+    void
+    run();
+
+  private:
+    void
+    setup();
+    double
+    compare_with_exact(const double time) const;
+
+    const Parameters                             &prm;
+    MPI_Comm                                      comm;
+    ConditionalOStream                            pcout;
+    Scene<dim>                                    scene;
+    parallel::distributed::Triangulation<dim>     tria;
+    DarcyFlow<dim>                                flow;
+    PeridynamicSolid<dim>                         solid;
+    DamagePermeabilityCoupling<dim>               coupling;
+    std::unique_ptr<QuasiStaticSolver<dim>>       quasi_static;
+    std::unique_ptr<MonolithicConsolidation<dim>> consolidation;
+    OneDimensionalConsolidation<dim>              exact;
+  };
+
+  template <int dim>
+  Consolidation<dim>::Consolidation(const Parameters &prm)
+    : prm(prm)
+    , comm(MPI_COMM_WORLD)
+    , pcout(std::cout, Utilities::MPI::this_mpi_process(comm) == 0)
+    , scene(prm)
+    , tria(comm)
+    , flow(scene, prm, tria)
+    , solid(scene, flow.dof_handler(), comm)
+    , coupling(prm)
+    , exact(scene, prm)
+  {}
+
+  // @sect3{Set-up}
+  //
+  // The column has no crack, so every element is reservoir rock and
+  // DamagePermeabilityCoupling::update() needs no damage field (a null
+  // pointer means zero damage). It still has to run: it is what gives each
+  // element its permeability k_r, storage s_r and Biot coefficient alpha,
+  // which both the flow matrices S, H and the coupling matrix Q use.
+  //
+  // The solid is set up with mechanics (see step-2), and the
+  // QuasiStaticSolver reads the traction on the top and the rollers and
+  // the fixed bottom from the scene. MonolithicConsolidation borrows the
+  // flow and the solid: it asks DarcyFlow for S + theta dt H and its
+  // right-hand side, the solid for its residual and tangent, and assembles
+  // Q itself.
+  template <int dim>
+  void
+  Consolidation<dim>::setup()
+  {
+    scene.create_mesh(tria);
+    flow.setup();
+    solid.setup(/*with_mechanics=*/true);
+    coupling.update(flow.dof_handler(), nullptr);
+    quasi_static = std::make_unique<QuasiStaticSolver<dim>>(solid, prm);
+    consolidation =
+      std::make_unique<MonolithicConsolidation<dim>>(flow, *quasi_static, prm);
+    pcout << "Column L = " << exact.L << " m, " << flow.dof_handler().n_dofs()
+          << " nodes, " << solid.n_global_bonds()
+          << " bonds; v = " << std::setprecision(5) << exact.v
+          << ", c = " << exact.c << " m^2/s" << std::endl;
+  }
+
+  // @sect3{Comparison with the exact solution}
+  //
+  // p/P0 on the column's axis at x/L = 0.1, 0.25, 0.5, 0.75 and 1 (the
+  // points of OneDimensionalConsolidation), and the settlement of the top,
+  // u(0, t)/(a P0 L) with a = 1/(lambda + 2 mu) the constrained
+  // compressibility. The top's axis point is a PD node: its owner reads
+  // u_x there, and a sum over the ranks gives it to all. We print the top
+  // settlement against the exact one and return the largest pressure
+  // error.
+  template <int dim>
+  double
+  Consolidation<dim>::compare_with_exact(const double time) const
+  {
+    const double P0 = prm.verification.reference_pressure;
+    const auto   p =
+      PointEvaluator<dim>(flow.dof_handler(), exact.pressure_points())
+        .evaluate(flow.pressure());
+    double worst = 0;
+    for (unsigned int k = 0; k < p.size(); ++k)
+      worst =
+        std::max(worst,
+                 std::abs(p[k] / P0 -
+                          exact.pressure_ratio(exact.pressure_points()[k][0] -
+                                                 scene.lower_left[0],
+                                               time)));
+
+    const Point<dim> &top   = exact.displacement_points()[0];
+    double            u_top = 0;
+    for (std::size_t i = 0; i < solid.n_owned_nodes(); ++i)
+      if (solid.position[i].distance(top) < 1e-6 * scene.dx)
+        u_top = quasi_static->displacement()[dim * i];
+    u_top = Utilities::MPI::sum(u_top, comm) / (exact.a * P0 * exact.L);
+    const double u_exact = exact.settlement_ratio(0., time);
+
+    pcout << "  t = " << std::fixed << std::setprecision(1) << std::setw(5)
+          << time << " s: max |p/P0 - exact| = " << std::setprecision(4)
+          << worst << ", top settlement u/(a P0 L) = " << u_top << " (exact "
+          << u_exact << ", rel. error " << std::abs(u_top / u_exact - 1) << ")"
+          << std::endl;
+    return worst;
+  }
+
+  // @sect3{The time loop}
+  //
+  // The first call, with dt = 0, is the undrained response: in the fluid
+  // row S + theta dt H becomes S, so no fluid moves and the load is shared
+  // between skeleton and fluid as v says. From that equilibrium the theta
+  // scheme starts (theta = 1: Crank-Nicolson would oscillate after the
+  // sudden load; physics.md section 4).
+  //
+  // As in step-1 we march from check time to check time in equal steps.
+  // The element properties never change (no bond breaks in this scene), so
+  // properties_changed is true only for the first call; MUMPS keeps its
+  // factorisation as long as dt stays the same.
+  template <int dim>
+  void
+  Consolidation<dim>::run()
+  {
+    setup();
+    double       time = 0, worst = 0;
+    unsigned int step = 0;
+    consolidation->advance(time, 0., coupling, true, step);
+    pcout << "Undrained state (t = 0+) and the drained consolidation:"
+          << std::endl;
+    compare_with_exact(time);
+    for (const double stop : prm.verification.check_times)
+      {
+        if (stop <= time)
+          continue;
+        const auto n = static_cast<unsigned int>(
+          std::ceil((stop - time) / prm.time.time_step - 1e-9));
+        const double dt = (stop - time) / n;
+        for (unsigned int i = 0; i < n; ++i)
+          {
+            consolidation->advance(time, dt, coupling, false, ++step);
+            time = (i + 1 == n) ? stop : time + dt;
+          }
+        worst = std::max(worst, compare_with_exact(time));
+      }
+    pcout << step
+          << " steps; worst |p/P0 - exact| for t > 0 = " << std::setprecision(4)
+          << worst << " (target <= " << prm.verification.tolerance
+          << "): " << (worst <= prm.verification.tolerance ? "met" : "NOT met")
+          << std::endl;
+  }
+} // namespace Step3
+
+// @sect3{The main function}
+int
+main(int argc, char **argv)
+{
+  try
+    {
+      dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
+      dealii::ParameterHandler                 prm_handler;
+      hfpd::Parameters                         prm;
+      prm.read(prm_handler, argc > 1 ? argv[1] : "step-3.prm");
+      Step3::Consolidation<2> problem(prm);
+      problem.run();
+    }
+  catch (const std::exception &e)
+    {
+      std::cerr << "step-3: " << e.what() << std::endl;
+      return 1;
+    }
+  return 0;
+}
+
+// @sect3{Results}
+//
+// RESULTS_PLACEHOLDER
