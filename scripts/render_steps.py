@@ -36,6 +36,8 @@ def blocks(source):
     result = []
     for line in source.splitlines():
         stripped = line.strip()
+        if stripped in ("// clang-format off", "// clang-format on"):
+            continue  # they keep printed output in the comments unwrapped
         if stripped.startswith("//"):
             text = stripped[2:]
             kind, value = "prose", text[1:] if text.startswith(" ") else text
@@ -116,7 +118,7 @@ def render(step_dir):
         out += trim(prm.read_text().splitlines()) + ["```", ""]
     out += ["## The plain program", ""]
     out.append(
-        f"The whole program without its comments is `examples/{name}/{name}.cc`; "
+        f"The program is `examples/{name}/{name}.cc`; "
         f"build it with the project (`cmake --build build --target {name}`) and "
         f"run it as `cd build/examples/{name} && ./{name}` "
         f"(or `mpirun -np 2 ./{name}`)."

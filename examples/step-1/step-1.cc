@@ -293,24 +293,38 @@ main(int argc, char **argv)
 // @sect3{Results}
 //
 // With step-1.prm (a 1 m x 0.105 m specimen, the paper's fine grid
-// dx = 5 mm and delta = 15 mm, Crank-Nicolson, T_d up to 0.5) the program
+// dx = 5 mm, delta = 15 mm, Crank-Nicolson, T_d up to 0.5) the program
 // prints
 //
-// RESULTS_PLACEHOLDER
+// clang-format off
+//     Mesh: 4200 cells, 4422 pressure DoFs = PD nodes, 115824 bonds
+//     Zones: 200 fracture cells (1 x the crack length), 400 transition cells; k_f/(a^2/12) = 1.0000
+//     D = K_w a^2/(12 mu_w) = 165.00 m^2/s; theta = 0.50
+//       T_d = 0.100: P/P0 at x/L = 0.500 is 0.2651 (exact 0.2643), max |P - P_exact|/P0 = 0.0049
+//       T_d = 0.200: P/P0 at x/L = 0.500 is 0.4475 (exact 0.4468), max |P - P_exact|/P0 = 0.0060
+//       T_d = 0.300: P/P0 at x/L = 0.500 is 0.5706 (exact 0.5702), max |P - P_exact|/P0 = 0.0023
+//       T_d = 0.500: P/P0 at x/L = 0.500 is 0.7381 (exact 0.7378), max |P - P_exact|/P0 = 0.0014
+//     100 steps; worst max |P - P_exact|/P0 = 0.0060 (target <= 0.0300): met
+//     fluid balance |stored - inflow|/inflow = 1.5e-12
+// clang-format on
 //
-// The zone line shows the crack as the flow sees it: exactly one row of
-// fracture elements along the whole crack, carrying k_f = a^2/12, with a
-// row of transition elements on each side. The errors against Eq. 4.3 are
-// largest at the first comparison time, when the pressure front is still
-// steep on the grid, and fall as the front spreads; physics.md section 4
-// asks for at most 0.03 on this grid (0.06 on the coarse one, dx = 10
-// mm). The transition rows are the main source of the error: they carry
-// part of the fracture's permeability and storage, so the effective crack
-// is a little wider than one element. The fluid balance says that the
+// The zone line shows the crack as the flow sees it: one row of fracture
+// elements along the whole crack (200 cells of 5 mm), carrying exactly
+// k_f = a^2/12, and a row of transition elements on each side, which carry
+// part of the fracture's permeability and storage by Eq. 2.2.6.
+//
+// Against Eq. 4.3 the largest error over the 20 points and four times is
+// 0.006 P0, well inside the 0.03 that physics.md section 4 asks for on
+// this grid; at x/L = 0.5 the computed pressure runs about 0.0007 P0 ahead
+// of the exact one. On the paper's coarse grid (dx = 10 mm: the box
+// 0.11 m high, the crack at y = 0.055) the worst error is 0.0074, so the
+// error falls with refinement, as it must. The fluid balance says that the
 // fluid stored equals the fluid that came in through the Left side, to
-// the linear solver's tolerance.
+// the linear solver's tolerance. The run takes about 1.5 s on one core;
+// `mpirun -np 2 ./step-1` prints the same numbers.
 //
-// Things to try: the coarse grid (dx = 0.01, the box 0.11 m high with the
-// crack at y = 0.055); theta = 1, which damps the start but smears the
-// front; 'Fracture flow/Permeability law = cubic law per element width',
-// which changes D and therefore the times t_k, but not the T_d.
+// Things to try: theta = 1 (implicit Euler), which damps the start but
+// smears the front; 'Fracture flow/Permeability law = cubic law per
+// element width', which changes D and therefore the times t_k, but not
+// the comparison in T_d; a larger 'Permeability k_r', which lets fluid
+// leak off into the rock, so that Eq. 4.3 no longer applies.

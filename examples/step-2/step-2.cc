@@ -28,10 +28,14 @@
 // In the paper's Ex. 3 that pressure comes from a Darcy solve with the
 // crack pressure imposed on the notch, in rock so tight that the fluid
 // stays in the notch. Here we skip the flow altogether and put the
-// pressure p on the nodes of the notch's cells directly: the field is the
-// same, and the step is about the solid alone. step-4 couples the two.
+// pressure p on the nodes of the notch's cells directly, a load with no
+// other parameter in it (the Results compare it with the driver's), and
+// the step is about the solid alone. step-4 couples the two.
 //
 // @sect3{Include files}
+//
+// No flow solver this time: the solid, its equilibrium solver, and the
+// formulas of Sneddon's opening and Griffith's pressure.
 #include <deal.II/base/conditional_ostream.h>
 #include <deal.II/base/mpi.h>
 #include <deal.II/distributed/tria.h>
@@ -73,7 +77,7 @@ namespace Step2
     void
     apply_notch_pressure(const double p);
     void
-    compare_with_sneddon(const double p) const;
+    compare_with_sneddon(const double p, const bool bonds_broke) const;
 
     const Parameters                         &prm;
     MPI_Comm                                  comm;
@@ -142,7 +146,8 @@ namespace Step2
   // E1) at p s_c/s_max.
   template <int dim>
   void
-  PressurisedNotch<dim>::compare_with_sneddon(const double p) const
+  PressurisedNotch<dim>::compare_with_sneddon(const double p,
+                                              const bool   bonds_broke) const
   {
     const LineSegment         &notch = scene.initial_cracks[0];
     const std::vector<double> &u     = quasi_static->displacement();
@@ -184,10 +189,13 @@ namespace Step2
           << " (target <= " << prm.verification.tolerance << ": "
           << (worst <= prm.verification.tolerance ? "met" : "NOT met") << ")"
           << std::endl
-          << "  largest stretch s_max/s_c = "
-          << s_max / quasi_static->critical_stretch()
-          << ": the first bond breaks at p/p_G = "
-          << p * quasi_static->critical_stretch() / s_max / p_G << std::endl;
+          << "  largest intact-bond stretch s_max/s_c = "
+          << s_max / quasi_static->critical_stretch();
+    // Once bonds have broken the response is no longer linear in p.
+    if (!bonds_broke)
+      pcout << ": the first bond breaks at p/p_G = "
+            << p * quasi_static->critical_stretch() / s_max / p_G;
+    pcout << std::endl;
   }
 
   // @sect3{run()}
@@ -217,7 +225,7 @@ namespace Step2
           << ", l_c/dx = " << 0.5 * scene.initial_cracks[0].length() / scene.dx
           << std::endl;
 
-    unsigned int step = 0;
+    unsigned int step = 0, bonds_broken = 0;
     for (const double t : prm.verification.check_times)
       {
         const double p = scene.crack_pressure->value(Point<1>(t));
@@ -226,7 +234,8 @@ namespace Step2
         pcout << "Load step " << step << ": " << report.solves << " solve(s), "
               << report.iterations << " Newton iteration(s), "
               << report.bonds_broken << " bonds broken" << std::endl;
-        compare_with_sneddon(p);
+        bonds_broken += report.bonds_broken;
+        compare_with_sneddon(p, bonds_broken > 0);
       }
   }
 } // namespace Step2
@@ -254,4 +263,36 @@ main(int argc, char **argv)
 
 // @sect3{Results}
 //
-// RESULTS_PLACEHOLDER
+// With step-2.prm (the paper's mesh 1, 10302 nodes, p = 30 MPa) the
+// program prints
+//
+// clang-format off
+//     Mesh: 10302 PD nodes, 281184 bonds; delta/dx = 3, l_c/dx = 5
+//     Load step 1: 1 solve(s), 1 Newton iteration(s), 0 bonds broken
+//       p/p_G = 0.4763: centre opening u/u_S = 0.9202, max |u/u_S - 1| at |x| <= 0.8 l_c = 0.0798 (target <= 0.1000: met)
+//       largest intact-bond stretch s_max/s_c = 0.3346: the first bond breaks at p/p_G = 1.4236
+// clang-format on
+//
+// The model is linear before any bond breaks, so one Newton iteration
+// reaches equilibrium. At the notch's centre the opening is 8 % below
+// Sneddon's, and it stays within the 10 % that physics.md section 4 asks
+// for on this mesh over |x| <= 0.8 l_c: the whole profile is a little too
+// closed. The error falls with refinement (the driver finds 5.2 % on the
+// paper's mesh 2, dx = 5 mm), and the plate's fixed edges, five notch
+// lengths away, account for about 1.5 points of it (doc/verification.md,
+// Ex. 3: Sneddon's plate is infinite).
+//
+// The last line is a prediction: with the stress proportional to p, the
+// most stretched intact bond, next to a tip, reaches s_c at 1.42 times
+// Griffith's pressure. That is the known overshoot of a bond-stretch
+// criterion on a coarse grid (physics.md section 4: about 1.4 at this
+// mesh under crack pressure; the target there is the extrapolation to
+// dx -> 0). With 'Check times = 1, 3.2' the second load step, p = 96 MPa
+// = 1.52 p_G, breaks 8 bonds at the tips in a cascade of 3 solves.
+//
+// `./hfpd tests/scenes/sneddon_small.prm` runs the same plate through the
+// driver's 'pressure driven' scene and finds u/u_S = 0.930 at the centre:
+// there the pressure comes from a Darcy solve, and it spreads from the
+// notch's nodes into the transition cells beside the notch, which get part
+// of the fracture permeability (Eq. 2.2.4), so a slightly larger region is
+// pressurised than here. The run takes a few seconds on one core.

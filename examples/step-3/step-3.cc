@@ -246,4 +246,35 @@ main(int argc, char **argv)
 
 // @sect3{Results}
 //
-// RESULTS_PLACEHOLDER
+// With step-3.prm (the paper's grid, 4221 nodes, dt = 1 s, 100 steps) the
+// program prints
+//
+// clang-format off
+//     Column L = 10 m, 4221 nodes, 110232 bonds; v = 1.8762, c = 0.37523 m^2/s
+//     Undrained state (t = 0+) and the drained consolidation:
+//       t =   0.0 s: max |p/P0 - exact| = 0.1108, top settlement u/(a P0 L) = 0.0625 (exact 0.0619, rel. error 0.0101)
+//       t =  20.0 s: max |p/P0 - exact| = 0.0141, top settlement u/(a P0 L) = 0.3520 (exact 0.3519, rel. error 0.0003)
+//       t =  40.0 s: max |p/P0 - exact| = 0.0174, top settlement u/(a P0 L) = 0.4699 (exact 0.4719, rel. error 0.0043)
+//       t =  60.0 s: max |p/P0 - exact| = 0.0186, top settlement u/(a P0 L) = 0.5592 (exact 0.5631, rel. error 0.0070)
+//       t =  80.0 s: max |p/P0 - exact| = 0.0188, top settlement u/(a P0 L) = 0.6315 (exact 0.6374, rel. error 0.0092)
+//       t = 100.0 s: max |p/P0 - exact| = 0.0184, top settlement u/(a P0 L) = 0.6911 (exact 0.6987, rel. error 0.0109)
+//     100 steps; worst |p/P0 - exact| for t > 0 = 0.0188 (target <= 0.0300): met
+// clang-format on
+//
+// These are the numbers of the driver on prm/consolidation_1d.prm
+// (doc/verification.md, Ex. 1): both targets of physics.md section 4 are
+// met, the pressure within 0.019 P0 for t >= 20 s and the top settlement
+// within 1.1 %. At t = 0+ the largest pressure error, 0.11, is at
+// x = 0.1 L next to the drained face, where the exact undrained pressure
+// jumps from 0 to v P0 and the Q1 pressure cannot. The settlement's error
+// grows slowly with time; it comes from the PD skeleton near the loaded
+// face, whose families are cut by the boundary (physics.md section 2,
+// surface effect).
+//
+// The run takes a few seconds on one core; MUMPS' two factorisations
+// (dt = 0 and dt = 1 s) and the 100 solves with them take about 1 s of it
+// (doc/verification.md, Ex. 1).
+// Things to try: theta = 0.5, which oscillates after the sudden load (the
+// error at t = 20 s grows to about 0.1); 'Solid/Pore pressure force =
+// peridynamic', the paper's form, which makes the system unsymmetric
+// (MUMPS then factorises it as LU) and less accurate near the boundaries.

@@ -21,7 +21,8 @@
 // - the flow and the solid are solved one after the other within a step,
 //   StaggeredHydraulicFracture. The paper's staggered step, one pass of
 //   "pressure, then solid", diverges for rock as strongly coupled as
-//   Ex. 5's (its error grows by alpha^2/(S K_dr) = 3.6 per step), so hfpd
+//   Ex. 5's (where diffusion is slow it amplifies a pressure error by
+//   about tau = alpha^2/(S K_dr) per step, and tau = 3.6 here), so hfpd
 //   iterates the two with the fixed-stress split until the pressure stops
 //   changing (doc/theory.md section 8). The converged step is the implicit
 //   coupled step.
@@ -293,4 +294,39 @@ main(int argc, char **argv)
 
 // @sect3{Results}
 //
-// RESULTS_PLACEHOLDER
+// With step-4.prm (1024 nodes, 40 steps of 2 ms) the program prints
+//
+// clang-format off
+//     1024 nodes, 26404 bonds; s_c = 4.6708e-03
+//       t = 0.010 s: p_inj/p_G = 2.0289, crack length/(2 l_0) = 0.9000, tips x/l_0 = -0.9000, 0.9000; bonds broken so far 10
+//       t = 0.020 s: p_inj/p_G = 2.5428, crack length/(2 l_0) = 1.1000, tips x/l_0 = -1.1000, 1.1000; bonds broken so far 64
+//       t = 0.030 s: p_inj/p_G = 2.4578, crack length/(2 l_0) = 1.7000, tips x/l_0 = -1.7000, 1.7000; bonds broken so far 168
+//       t = 0.040 s: p_inj/p_G = 2.6876, crack length/(2 l_0) = 2.1000, tips x/l_0 = -2.1000, 2.1000; bonds broken so far 248
+//       t = 0.050 s: p_inj/p_G = 2.9975, crack length/(2 l_0) = 2.5000, tips x/l_0 = -2.5000, 2.5000; bonds broken so far 300
+//       t = 0.060 s: p_inj/p_G = 3.0122, crack length/(2 l_0) = 2.7000, tips x/l_0 = -2.7000, 2.7000; bonds broken so far 342
+//       t = 0.070 s: p_inj/p_G = 0.5483, crack length/(2 l_0) = 2.9000, tips x/l_0 = -2.9000, 2.9000; bonds broken so far 368
+//       t = 0.080 s: p_inj/p_G = 0.5737, crack length/(2 l_0) = 2.9000, tips x/l_0 = -2.9000, 2.9000; bonds broken so far 368
+//     Peak p_inj/p_G = 5.6014 at t = 0.002 s; first bonds broke at t = 0.010 s
+//     worst |fluid balance error| = 2.7e-06
+// clang-format on
+//
+// The story is the one of the paper's Ex. 5, in miniature. In the first
+// step the injected fluid meets a closed crack that hardly conducts: the
+// injection pressure spikes to 5.6 p_G. As the crack opens its aperture,
+// and with the cubic law its permeability, grow and the pressure drops;
+// the first bonds break at t = 0.01 s (breakdown), after which both wings
+// grow symmetrically (the tips stay at -x and +x), while the pressure
+// slowly rises. At t = 0.07 s the tips reach the last cells before the
+// drained edges (at x = 3.1 l_0), the fluid escapes through them, and the
+// pressure collapses.
+// The fluid balance closes to 3e-6 of the volume injected in every step:
+// the fixed-stress iteration converges, and the crack's opening volume is
+// accounted for through Q^T du.
+//
+// These are the numbers of the driver on tests/scenes/fluid_driven_small.prm
+// (its output gives them in MPa and metres; p_G = 0.182 MPa here). The
+// run takes about 8 s on one core. Things to try: 'Coupling scheme =
+// staggered', the paper's single pass, which diverges for this rock
+// (doc/theory.md section 8); a lower injection rate; a second, natural
+// crack ('Cracks/Natural cracks') in the way of the growing one (the
+// paper's cases 2 and 3).
