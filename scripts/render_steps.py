@@ -53,12 +53,6 @@ def blocks(source):
     return [(kind, lines) for kind, lines in result if any(l.strip() for l in lines)]
 
 
-def dedent(lines):
-    """Remove the common indentation of code lines (namespace levels)."""
-    width = min((len(l) - len(l.lstrip()) for l in lines if l.strip()), default=0)
-    return [l[width:] for l in lines]
-
-
 def prose_to_markdown(lines):
     out = []
     for line in lines:
@@ -111,7 +105,9 @@ def render(step_dir):
         if kind == "prose":
             out += trim(prose_to_markdown(lines)) + [""]
         else:
-            out += ["```c++"] + trim(dedent(lines)) + ["```", ""]
+            # The indentation stays as in the file, as on deal.II's pages: a
+            # block inside a function reads as its continuation.
+            out += ["```c++"] + trim(lines) + ["```", ""]
     prm = step_dir / f"{name}.prm"
     if prm.exists():
         out += [f"## The parameter file `{name}.prm`", "", "```"]
