@@ -6,7 +6,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-packages="libdeal.ii-dev libmumps-dev libopenblas0-serial numdiff cmake make g++ openmpi-bin"
+packages="libdeal.ii-dev libmumps-dev libopenblas0-serial numdiff cmake make g++ openmpi-bin clang-format git"
 missing=""
 for p in $packages; do
   dpkg -s "$p" >/dev/null 2>&1 || missing="$missing $p"

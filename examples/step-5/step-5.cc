@@ -1,3 +1,5 @@
+// step-5: your own permeability law and scene kind, registered by name.
+//
 // @sect3{Introduction}
 //
 // The steps before this one used hfpd's classes as they are. This one
@@ -112,9 +114,9 @@ namespace hfpd
     void
     setup(SceneFields<dim> &f) override
     {
-      fields                  = &f;
-      const LineSegment &c    = f.scene.initial_cracks.front();
-      length                  = c.length();
+      fields               = &f;
+      const LineSegment &c = f.scene.initial_cracks.front();
+      length               = c.length();
       std::vector<Point<dim>> points;
       for (unsigned int k = 0; k <= 200; ++k)
         {
@@ -186,8 +188,7 @@ namespace hfpd
         }
       exact_front = 0.5 * (lo + hi);
       worst_error = std::max(worst_error, std::abs(front - exact_front));
-      return {{"front_x_over_L", front},
-              {"exact_front_x_over_L", exact_front}};
+      return {{"front_x_over_L", front}, {"exact_front_x_over_L", exact_front}};
     }
 
     void
@@ -207,8 +208,9 @@ namespace hfpd
     {
       out << "Diffusion front (p = P0/2): x/L = " << std::fixed
           << std::setprecision(3) << front << " at the end, exact "
-          << exact_front << "; worst |x - x_exact|/L over the steps = "
-          << std::setprecision(4) << worst_error << std::endl;
+          << exact_front
+          << "; worst |x - x_exact|/L over the steps = " << std::setprecision(4)
+          << worst_error << std::endl;
       out.get_stream().unsetf(std::ios_base::floatfield);
     }
 
@@ -270,9 +272,26 @@ main(int argc, char **argv)
 
 // @sect3{Results}
 //
-// With step-5.prm (a 0.2 m crack, dx = 10 mm, theta = 1/2, to T_d = 0.3)
-// the run prints the exact-solution check of paper Ex. 2, now computed with
-// the new law (the same numbers as with 'cubic law', since a > a_0), and
-// the front: it advances like sqrt(D t) and stays within a few hundredths
-// of L of the exact front. To see the law matter, set 'Aperture a' below
-// 1e-6 m: the crack then conducts as if its aperture were a_0.
+// With step-5.prm (a 0.2 m crack, dx = 10 mm, theta = 1/2, 120 steps to
+// T_d = 0.3, about 1 s on one core) the run prints:
+//
+// clang-format off
+//     Verification: single crack diffusion (paper Ex. 2), P/P0 at 20 points along the crack, dx = 0.01 m, theta = 0.5
+//       T_d = 0.100: max |P - P_exact|/P0 = 0.0105
+//       T_d = 0.200: max |P - P_exact|/P0 = 0.0080
+//       T_d = 0.300: max |P - P_exact|/P0 = 0.0062
+//       worst = 0.0105 (target <= 0.0600): met
+//     Diffusion front (p = P0/2): x/L = 0.621 at the end, exact 0.615; worst |x - x_exact|/L over the steps = 0.0147
+// clang-format on
+//
+// The exact-solution check is the library's, computed with the new law:
+// its errors are those of the cubic law on this grid, since a > a_0. The
+// front of the new kind (statistics.csv, columns front_x_over_L and
+// exact_front_x_over_L) runs ahead of the exact one by about 0.006 L and
+// advances like sqrt(D t): from x/L = 0.214 at t = 1.15e-5 s to 0.443 at
+// 4.79e-5 s, a ratio of 2.07 against sqrt(4.79/1.15) = 2.04. Its worst
+// error, 0.015 L, is at the first steps, where the front is within two
+// cells of the mouth and Crank-Nicolson's start after the sudden pressure
+// is still ringing (p_min < 0 in statistics.csv for a few steps). To see
+// the law matter, set 'Aperture a' below 1e-6 m: the crack then conducts
+// as if its aperture were a_0.

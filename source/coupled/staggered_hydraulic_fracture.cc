@@ -151,9 +151,9 @@ namespace hfpd
         // criterion relative to it alone asks for more than the solid
         // can give: it is solved to 'Solid/Residual tolerance' of its
         // load, of which alpha p is part, so the iterates' pressure is
-        // not defined better than that fraction of |p|. (Ex. 6 at
-        // Q = 2e-3 stalled at t = 2.013 s with iteration changes of
-        // 0.03 Pa against a limit of 0.027 Pa, p = 0.26 MPa.)
+        // not defined better than that fraction of |p| (in Ex. 6 at
+        // Q = 2e-3 near t = 2 s, changes of 0.03 Pa between iterates
+        // against a relative limit of 0.027 Pa, at p = 0.26 MPa).
         const double limit = std::max(prm.fluid_driven.tolerance * step_change,
                                       prm.solid.residual_tolerance * p_max);
         for (const auto i : owned_p)
