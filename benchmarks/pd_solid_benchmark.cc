@@ -4,9 +4,10 @@
 //                                          + internal force) on a box of
 //                                          N^DIM nodes, and a STREAM triad
 //   pd_solid_benchmark solve SOLVER N [CAP]  a 2D plate of N^2 nodes solved
-//                                          with SOLVER ('newton', 'newton-plain'
-//                                          for plain aggregation, or 'adr');
-//                                          CAP [s] caps ADR's iterations
+//                                          with SOLVER ('newton',
+//                                          'newton-plain' for plain
+//                                          aggregation, or 'adr'); CAP [s] caps
+//                                          ADR's iterations
 //
 // Output is "key = value" lines from rank 0, which benchmarks/pd_solid.sh
 // reads. Times are the maximum over the ranks (the slowest rank is what a
@@ -231,8 +232,7 @@ namespace
       " subsection Right\n  set Type = displacement\n  set Value = 1e-4; 0\n"
       " end\nend\n"
       "subsection Solid\n set Solver = " +
-      solver +
-      "\n set Multigrid aggregation = " + aggregation +
+      solver + "\n set Multigrid aggregation = " + aggregation +
       "\n set Critical stretch s_c = 1\n set Residual tolerance = 1e-6\nend\n";
     Timer        setup_timer;
     Setup<2>     setup(text);

@@ -40,7 +40,7 @@ LABELS = {
     'scene_kinds': 'scene_kinds\\nflow only, consolidation,\\npressure driven, fluid driven',
     'verification': 'verification\\nexact-solution checks',
     'output': 'output\\nRunOutput, CsvFile',
-    'coupled': 'coupled\\nMonolithicConsolidation,\\nStaggeredHydraulicFracture',
+    'coupled': 'coupled\\nMonolithicConsolidation,\\nFlowSolidCoupling',
     'coupling': 'coupling\\ndamage -> zones -> k, s, alpha;\\naperture, permeability laws',
     'flow': 'flow\\nDarcyFlow, BiotCouplingMatrix',
     'peridynamics': 'peridynamics\\nPeridynamicSolid, OSB forces,\\nQuasiStaticSolver',
@@ -52,8 +52,17 @@ LABELS = {
 
 
 def room_of(path):
-    """The room of a path relative to include/hfpd or source."""
+    """The room of a path relative to include/hfpd or source.
+
+    The .prm subsections' structs live beside the classes that read them,
+    but they form one layer of their own (the aggregate Parameters holds
+    them all), so every *_parameters file is drawn in 'parameters'.
+    """
     parts = pathlib.PurePosixPath(path).parts
+    stem = pathlib.PurePosixPath(path).stem
+    if stem.endswith('_parameters') or stem in ('selection_parameter',
+                                                'input_check'):
+        return 'parameters'
     if len(parts) > 1:
         return parts[0]
     name = parts[0]

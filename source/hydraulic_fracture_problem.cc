@@ -194,7 +194,7 @@ namespace hfpd
     output->open(prm_handler, kind->statistics_columns(), check != nullptr);
     print_banner();
 
-    TimeGrid time(prm, check ? check->stop_times() : std::vector<double>());
+    TimeGrid   time(prm, check ? check->stop_times() : std::vector<double>());
     const auto at_step = [&](const unsigned int step) {
       std::ostringstream s;
       s << "step " << step << " (t = " << time.current() << " s): ";

@@ -59,9 +59,9 @@ namespace hfpd
         {
           throw InputError(
             "entry '" + entry + "': cannot parse '" + expression + "' as " +
-            (n_components > 1 ? std::to_string(n_components) +
-                                  " functions separated by ';'" :
-                                std::string("a function")) +
+            (n_components > 1 ?
+               std::to_string(n_components) + " functions separated by ';'" :
+               std::string("a function")) +
             " of " + vars + " (muparser syntax, e.g. '9.5e6' or '1e-3*t').");
         }
       return f;
@@ -229,8 +229,8 @@ namespace hfpd
               "entry 'Verification/Remote stress' needs a dry crack, but "
               "'Pressure driven/Crack pressure' = '" +
               prm.pressure_driven.crack_pressure + "' is " +
-              to_string(crack_pressure->value(Point<1>(t))) + " at t = " +
-              to_string(t) + "; set it to 0.");
+              to_string(crack_pressure->value(Point<1>(t))) +
+              " at t = " + to_string(t) + "; set it to 0.");
       }
 
     const auto points = split(prm.injection.points, ';');

@@ -31,13 +31,13 @@ namespace hfpd
   TimeGrid::next_step_size() const
   {
     const double tiny = tolerance();
-    const double base =
-      (refined_time_step > 0 && time >= refine_after - tiny) ?
-        refined_time_step :
-        time_step;
-    const auto next = std::find_if(stops.begin(),
-                                   stops.end(),
-                                   [&](const double s) { return s > time + tiny; });
+    const double base = (refined_time_step > 0 && time >= refine_after - tiny) ?
+                          refined_time_step :
+                          time_step;
+    const auto   next =
+      std::find_if(stops.begin(), stops.end(), [&](const double s) {
+        return s > time + tiny;
+      });
     const double next_stop = next == stops.end() ? end_time : *next;
     double       dt        = std::min(base, next_stop - time);
     if (next_stop - (time + dt) < 1e-3 * base)
@@ -48,7 +48,8 @@ namespace hfpd
   void
   TimeGrid::advance(const double dt)
   {
-    time = (std::abs(time + dt - end_time) <= tolerance()) ? end_time : time + dt;
+    time =
+      (std::abs(time + dt - end_time) <= tolerance()) ? end_time : time + dt;
     ++step;
   }
 

@@ -17,3 +17,13 @@ endfunction()
 foreach(_category pd coupling coupled flow parameters scenes examples)
   add_subdirectory(${_category})
 endforeach()
+
+# The tree is formatted with its own .clang-format (scripts/check_format.sh
+# lists the files that are not; --fix formats them).
+find_program(HFPD_CLANG_FORMAT clang-format)
+if(HFPD_CLANG_FORMAT)
+  add_test(NAME format
+    COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/check_format.sh)
+else()
+  message(WARNING "clang-format not found: the test 'format' is skipped")
+endif()

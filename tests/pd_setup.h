@@ -62,12 +62,12 @@ struct PdSetup
     return -1;
   }
 
-  const hfpd::Parameters                       &prm;
-  hfpd::Scene<dim>                              scene;
+  const hfpd::Parameters                           &prm;
+  hfpd::Scene<dim>                                  scene;
   dealii::parallel::distributed::Triangulation<dim> tria;
-  dealii::FE_Q<dim>                             fe;
-  dealii::DoFHandler<dim>                       dofs;
-  std::unique_ptr<hfpd::PeridynamicSolid<dim>>  solid;
+  dealii::FE_Q<dim>                                 fe;
+  dealii::DoFHandler<dim>                           dofs;
+  std::unique_ptr<hfpd::PeridynamicSolid<dim>>      solid;
 };
 
 #endif

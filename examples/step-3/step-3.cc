@@ -130,10 +130,12 @@ namespace Step3
     quasi_static = std::make_unique<QuasiStaticSolver<dim>>(solid, prm);
     consolidation =
       std::make_unique<MonolithicConsolidation<dim>>(flow, *quasi_static, prm);
-    pcout << "Column L = " << exact.L << " m, " << flow.dof_handler().n_dofs()
-          << " nodes, " << solid.n_global_bonds()
-          << " bonds; v = " << std::setprecision(5) << exact.v
-          << ", c = " << exact.c << " m^2/s" << std::endl;
+    pcout << "Column L = " << exact.column_length() << " m, "
+          << flow.dof_handler().n_dofs() << " nodes, " << solid.n_global_bonds()
+          << " bonds; v = " << std::setprecision(5)
+          << exact.undrained_pressure_ratio()
+          << ", c = " << exact.consolidation_coefficient() << " m^2/s"
+          << std::endl;
   }
 
   // @sect3{Comparison with the exact solution}
@@ -167,7 +169,8 @@ namespace Step3
     for (std::size_t i = 0; i < solid.n_owned_nodes(); ++i)
       if (solid.position[i].distance(top) < 1e-6 * scene.dx)
         u_top = quasi_static->displacement()[dim * i];
-    u_top = Utilities::MPI::sum(u_top, comm) / (exact.a * P0 * exact.L);
+    u_top = Utilities::MPI::sum(u_top, comm) /
+            (exact.constrained_compressibility() * P0 * exact.column_length());
     const double u_exact = exact.settlement_ratio(0., time);
 
     pcout << "  t = " << std::fixed << std::setprecision(1) << std::setw(5)

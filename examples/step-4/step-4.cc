@@ -19,7 +19,7 @@
 //   and the cubic law k_f = a^2/12 (Eq. 2.2.8) turns it into the
 //   permeability of the fracture elements, step by step;
 // - the flow and the solid are solved one after the other within a step,
-//   StaggeredHydraulicFracture. The paper's staggered step, one pass of
+//   FlowSolidCoupling. The paper's staggered step, one pass of
 //   "pressure, then solid", diverges for rock as strongly coupled as
 //   Ex. 5's (where diffusion is slow it amplifies a pressure error by
 //   about tau = alpha^2/(S K_dr) per step, and tau = 3.6 here), so hfpd
@@ -28,7 +28,7 @@
 //   coupled step.
 //
 // Step 3 of the flow chart, from the new displacement to the next step's
-// element properties, is not part of StaggeredHydraulicFracture: the
+// element properties, is not part of FlowSolidCoupling: the
 // fields it updates belong to the program, and we write it out below.
 //
 // @sect3{Include files}
@@ -37,7 +37,7 @@
 #include <deal.II/distributed/tria.h>
 #include <deal.II/lac/trilinos_vector.h>
 
-#include <hfpd/coupled/staggered_hydraulic_fracture.h>
+#include <hfpd/coupled/flow_solid_coupling.h>
 #include <hfpd/coupling/crack_aperture.h>
 #include <hfpd/coupling/damage_permeability_coupling.h>
 #include <hfpd/coupling/fracture_zone_cluster.h>
@@ -80,18 +80,18 @@ namespace Step4
     void
     print_state(const double time, const unsigned int bonds_broken);
 
-    const Parameters                                &prm;
-    MPI_Comm                                         comm;
-    ConditionalOStream                               pcout;
-    Scene<dim>                                       scene;
-    parallel::distributed::Triangulation<dim>        tria;
-    DarcyFlow<dim>                                   flow;
-    PeridynamicSolid<dim>                            solid;
-    DamagePermeabilityCoupling<dim>                  coupling;
-    std::unique_ptr<QuasiStaticSolver<dim>>          quasi_static;
-    std::unique_ptr<StaggeredHydraulicFracture<dim>> staggered;
-    std::unique_ptr<PointEvaluator<dim>>             injection_point;
-    TrilinosWrappers::MPI::Vector                    node_damage, node_aperture;
+    const Parameters                         &prm;
+    MPI_Comm                                  comm;
+    ConditionalOStream                        pcout;
+    Scene<dim>                                scene;
+    parallel::distributed::Triangulation<dim> tria;
+    DarcyFlow<dim>                            flow;
+    PeridynamicSolid<dim>                     solid;
+    DamagePermeabilityCoupling<dim>           coupling;
+    std::unique_ptr<QuasiStaticSolver<dim>>   quasi_static;
+    std::unique_ptr<FlowSolidCoupling<dim>>   staggered;
+    std::unique_ptr<PointEvaluator<dim>>      injection_point;
+    TrilinosWrappers::MPI::Vector             node_damage, node_aperture;
     double p_griffith = 0, initial_length = 0, peak_pressure = 0;
   };
 
@@ -128,9 +128,8 @@ namespace Step4
     flow.setup();
     solid.setup(/*with_mechanics=*/true);
     quasi_static = std::make_unique<QuasiStaticSolver<dim>>(solid, prm);
-    staggered    = std::make_unique<StaggeredHydraulicFracture<dim>>(flow,
-                                                                  *quasi_static,
-                                                                  prm);
+    staggered =
+      std::make_unique<FlowSolidCoupling<dim>>(flow, *quasi_static, prm);
     injection_point =
       std::make_unique<PointEvaluator<dim>>(flow.dof_handler(),
                                             std::vector<Point<dim>>{
@@ -214,7 +213,7 @@ namespace Step4
 
   // @sect3{The time loop}
   //
-  // Each step: StaggeredHydraulicFracture::advance() (boxes 1 and 2 of
+  // Each step: FlowSolidCoupling::advance() (boxes 1 and 2 of
   // Fig. 3: the flow with the skeleton's volume change, the solid under the
   // new pore pressure with bond breaking, iterated to convergence), then
   // the properties for the next step. We track the peak injection pressure

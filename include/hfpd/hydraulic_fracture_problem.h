@@ -64,24 +64,24 @@ namespace hfpd
     bool
     is_quiet() const;
 
-    const Parameters                           &prm;
-    const ParameterHandler                     &prm_handler;
-    MPI_Comm                                    comm;
-    ConditionalOStream                          pcout;
-    TimerOutput                                 timer;
-    Scene<dim>                                  scene;
-    std::unique_ptr<SceneKind<dim>>             kind;
-    std::unique_ptr<ExactSolutionCheck<dim>>    check;
-    parallel::distributed::Triangulation<dim>   tria;
-    DarcyFlow<dim>                              flow;
-    DamagePermeabilityCoupling<dim>             coupling;
-    std::unique_ptr<PeridynamicSolid<dim>>      solid;
-    std::unique_ptr<QuasiStaticSolver<dim>>     quasi_static;
-    TrilinosWrappers::MPI::Vector               node_damage;   // ghosted
-    TrilinosWrappers::MPI::Vector               node_aperture; // ghosted
-    bool                                        properties_changed = true;
-    std::unique_ptr<SceneFields<dim>>           fields;
-    std::unique_ptr<RunOutput<dim>>             output;
+    const Parameters                         &prm;
+    const ParameterHandler                   &prm_handler;
+    MPI_Comm                                  comm;
+    ConditionalOStream                        pcout;
+    TimerOutput                               timer;
+    Scene<dim>                                scene;
+    std::unique_ptr<SceneKind<dim>>           kind;
+    std::unique_ptr<ExactSolutionCheck<dim>>  check;
+    parallel::distributed::Triangulation<dim> tria;
+    DarcyFlow<dim>                            flow;
+    DamagePermeabilityCoupling<dim>           coupling;
+    std::unique_ptr<PeridynamicSolid<dim>>    solid;
+    std::unique_ptr<QuasiStaticSolver<dim>>   quasi_static;
+    TrilinosWrappers::MPI::Vector             node_damage;   // ghosted
+    TrilinosWrappers::MPI::Vector             node_aperture; // ghosted
+    bool                                      properties_changed = true;
+    std::unique_ptr<SceneFields<dim>>         fields;
+    std::unique_ptr<RunOutput<dim>>           output;
   };
 
   /// Peak resident memory summed over the ranks [bytes].

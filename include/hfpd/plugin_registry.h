@@ -70,11 +70,10 @@ namespace hfpd
     add(Entry entry)
     {
       register_name(category, entry.position, entry.name);
-      const auto at = std::find_if(entries.begin(),
-                                   entries.end(),
-                                   [&](const Entry &e) {
-                                     return e.position > entry.position;
-                                   });
+      const auto at =
+        std::find_if(entries.begin(), entries.end(), [&](const Entry &e) {
+          return e.position > entry.position;
+        });
       entries.insert(at, std::move(entry));
       return true;
     }

@@ -90,13 +90,13 @@ namespace hfpd
     /// Families hold the nodes within this distance: the horizon, or with
     /// 'Peridynamics/Volume correction = partial volume' every node whose
     /// cell reaches into the horizon ball (delta + sqrt(dim) dx/2).
-    double                        family_radius;
+    double family_radius;
     /// Whether neighbour volumes are scaled by their cell's fraction
     /// inside the horizon ball.
-    bool                          partial_volumes = false;
-    std::vector<LineSegment>      initial_cracks;
-    std::vector<LineSegment>      natural_cracks;
-    std::array<FlowSide, 2 * dim> flow_sides;
+    bool                           partial_volumes = false;
+    std::vector<LineSegment>       initial_cracks;
+    std::vector<LineSegment>       natural_cracks;
+    std::array<FlowSide, 2 * dim>  flow_sides;
     std::array<SolidSide, 2 * dim> solid_sides;
     /// Displacement conditions act on the nodes within this distance of
     /// their side (0: the boundary nodes).
@@ -108,9 +108,9 @@ namespace hfpd
     /// The remote stress of a dry crack ('Verification/Remote stress'), of
     /// t; null when the crack pressure is the load.
     std::shared_ptr<FunctionParser<1>> remote_stress;
-    std::vector<Source>           sources;
-    std::vector<Point<dim>>       probes;
-    std::vector<SampleLine>       sample_lines;
+    std::vector<Source>                sources;
+    std::vector<Point<dim>>            probes;
+    std::vector<SampleLine>            sample_lines;
   };
 
   /// Parse 'x, y[, z]' into a point; @p entry names the .prm entry for the

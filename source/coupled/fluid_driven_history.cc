@@ -43,8 +43,8 @@ namespace hfpd
       out << "t = " << std::setprecision(4) << r.time
           << " s: p_inj = " << r.injection_pressure / 1e6
           << " MPa, CMOD = " << r.mouth_opening
-          << " m, crack length = " << r.crack_length << " m, x in ["
-          << r.x_min << ", " << r.x_max << "]";
+          << " m, crack length = " << r.crack_length << " m, x in [" << r.x_min
+          << ", " << r.x_max << "]";
     };
     out << "Fluid-driven run: " << n_steps << " steps" << std::endl;
     out << "  first step:  ";

@@ -276,7 +276,7 @@ namespace hfpd
         ++report.iterations;
       }
     jacobian_revision = solid.tangent_revision();
-    report.flow           = flow.complete_step(p, time, dt, coupling, &volume);
+    report.flow       = flow.complete_step(p, time, dt, coupling, &volume);
     report.flow.linear_iterations = report.iterations;
     return report;
   }

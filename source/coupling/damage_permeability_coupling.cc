@@ -77,10 +77,11 @@ namespace hfpd
     p.chi_f            = fracture_indicator(phi, c1, c2);
     const double chi_r = 1. - p.chi_f;
     const auto  &r     = reservoir_properties;
-    p.permeability = chi_r * r.permeability + p.chi_f * fracture_permeability(a, h);
-    p.storage      = chi_r * r.storage + p.chi_f * fracture_storage(a, h);
-    p.biot         = chi_r * r.biot + p.chi_f * 1.;
-    p.porosity     = chi_r * r.porosity + p.chi_f * 1.;
+    p.permeability =
+      chi_r * r.permeability + p.chi_f * fracture_permeability(a, h);
+    p.storage  = chi_r * r.storage + p.chi_f * fracture_storage(a, h);
+    p.biot     = chi_r * r.biot + p.chi_f * 1.;
+    p.porosity = chi_r * r.porosity + p.chi_f * 1.;
     return p;
   }
 

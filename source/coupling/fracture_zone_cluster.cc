@@ -17,7 +17,7 @@ namespace hfpd
     const Point<dim>                                &lower_left,
     const double                                     dx)
   {
-    using Index = std::array<int, dim>;
+    using Index         = std::array<int, dim>;
     const auto index_of = [&](const Point<dim> &x) {
       Index i;
       for (unsigned int d = 0; d < dim; ++d)

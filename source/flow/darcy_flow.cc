@@ -11,10 +11,9 @@
 #include <hfpd/flow/biot_coupling_matrix.h>
 #include <hfpd/flow/darcy_flow.h>
 #include <hfpd/flow/q1_element_matrices.h>
-
-#include <Epetra_MultiVector.h>
 #include <hfpd/timer_section.h>
 
+#include <Epetra_MultiVector.h>
 #include <Teuchos_ParameterList.hpp>
 #include <cmath>
 #include <optional>
@@ -140,8 +139,7 @@ namespace hfpd
     const bool changed = nodes != crack_nodes;
     // Every rank rebuilds its matrix if any rank's set changed.
     crack_nodes_changed =
-      crack_nodes_changed ||
-      Utilities::MPI::max(changed ? 1 : 0, comm) == 1;
+      crack_nodes_changed || Utilities::MPI::max(changed ? 1 : 0, comm) == 1;
     crack_nodes = std::move(nodes);
   }
 
@@ -237,7 +235,7 @@ namespace hfpd
     const double *p_old_local = old_solution.trilinos_vector()[0];
     const double *p_k =
       terms.iterate ? terms.iterate->trilinos_vector()[0] : nullptr;
-    const int    *lid         = cell_local_indices.data();
+    const int *lid = cell_local_indices.data();
     for (const auto &cell : dofs.active_cell_iterators())
       if (cell->is_locally_owned())
         {
@@ -247,8 +245,8 @@ namespace hfpd
           for (unsigned int i = 0; i < n; ++i)
             for (unsigned int j = 0; j < n; ++j)
               {
-                A(i, j) = (s + beta) * mass(i, j) +
-                          theta * dt * h * stiffness(i, j);
+                A(i, j) =
+                  (s + beta) * mass(i, j) + theta * dt * h * stiffness(i, j);
                 B(i, j) =
                   s * mass(i, j) - (1 - theta) * dt * h * stiffness(i, j);
               }

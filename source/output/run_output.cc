@@ -135,7 +135,7 @@ namespace hfpd
   void
   RunOutput<dim>::record_samples(const TimeGrid &time)
   {
-    const bool  root         = Utilities::MPI::this_mpi_process(fields.comm) == 0;
+    const bool  root = Utilities::MPI::this_mpi_process(fields.comm) == 0;
     const auto &sample_times = fields.prm.output.sample_times;
     for (unsigned int k = 0; k < sample_times.size(); ++k)
       if (time.is_at(sample_times[k]))
@@ -231,8 +231,11 @@ namespace hfpd
     const auto write_record =
       [&](const auto &out, const std::string &base, auto &records) {
         records.emplace_back(time,
-                             out.write_vtu_with_pvtu_record(
-                               output_dir + "/", base, vtu_counter, fields.comm, 4));
+                             out.write_vtu_with_pvtu_record(output_dir + "/",
+                                                            base,
+                                                            vtu_counter,
+                                                            fields.comm,
+                                                            4));
         if (Utilities::MPI::this_mpi_process(fields.comm) == 0)
           {
             std::ofstream pvd(output_dir + "/" + base + ".pvd");

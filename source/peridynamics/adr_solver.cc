@@ -50,11 +50,11 @@ namespace hfpd
                         const unsigned int   step,
                         const double         t)
   {
-    const auto       &solid   = problem.peridynamic_solid();
-    const auto       &frozen  = problem.frozen();
-    const std::size_t n       = dim * solid.n_owned_nodes();
-    const double      tol     = problem.parameters().solid.residual_tolerance;
-    const MPI_Comm    comm    = solid.communicator();
+    const auto       &solid  = problem.peridynamic_solid();
+    const auto       &frozen = problem.frozen();
+    const std::size_t n      = dim * solid.n_owned_nodes();
+    const double      tol    = problem.parameters().solid.residual_tolerance;
+    const MPI_Comm    comm   = solid.communicator();
     if (problem.tangent_revision() != density_revision || density.empty())
       {
         compute_density();
@@ -74,8 +74,7 @@ namespace hfpd
             for (std::size_t k = 0; k < n; ++k)
               if (!frozen[k] && v[k] != 0)
                 {
-                  const double K_kk =
-                    -(r[k] - r_old[k]) / (density[k] * v[k]);
+                  const double K_kk = -(r[k] - r_old[k]) / (density[k] * v[k]);
                   num += u[k] * K_kk * u[k];
                   den += u[k] * u[k];
                 }

@@ -9,11 +9,10 @@
 #include <hfpd/peridynamics/newton_amg_solver.h>
 #include <hfpd/timer_section.h>
 
-#include <malloc.h> // malloc_trim (glibc)
-
 #include <Teuchos_ParameterList.hpp>
 #include <algorithm>
 #include <cmath>
+#include <malloc.h> // malloc_trim (glibc)
 #include <ml_MultiLevelPreconditioner.h>
 
 namespace hfpd

@@ -88,7 +88,8 @@ namespace hfpd
                 const std::size_t j      = bonds.neighbour[k];
                 double            xi_eta = 0;
                 for (unsigned int e = 0; e < dim; ++e)
-                  xi_eta += (x[j][e] - x[i][e]) * (u[dim * j + e] - u[dim * i + e]);
+                  xi_eta +=
+                    (x[j][e] - x[i][e]) * (u[dim * j + e] - u[dim * i + e]);
                 sum += intact_weight[k] * xi_eta;
               }
             theta[i] = d * sum * inv_m[i];
@@ -283,9 +284,9 @@ namespace hfpd
     };
     // K_ik -= v (x) grad theta_n(k), over the family of n.
     const auto subtract_dilatation = [&](const std::size_t n,
-                                         const double (&v)[dim]) {
-      double     g[dim] = {};
-      const double f    = d / m[n];
+                                         const double(&v)[dim]) {
+      double       g[dim] = {};
+      const double f      = d / m[n];
       for (auto a = bonds.offsets[n]; a < bonds.offsets[n + 1]; ++a)
         {
           if (bonds.broken[a])
@@ -322,7 +323,7 @@ namespace hfpd
             xi_xi += xi[e] * xi[e];
             g_i[e] += wv * xi[e];
           }
-        const double s = Vi * wv * b * (1. / m[i] + 1. / m[j]) / xi_xi;
+        const double s  = Vi * wv * b * (1. / m[i] + 1. / m[j]) / xi_xi;
         double      *Kj = block(j);
         double      *Ki = block(i);
         for (unsigned int r = 0; r < dim; ++r)

@@ -49,8 +49,8 @@ namespace hfpd
     else
       {
         // Midpoint rule on n^dim sub-cells.
-        const double       h = dx / n;
-        unsigned long      inside = 0, total = 1;
+        const double                  h      = dx / n;
+        unsigned long                 inside = 0, total = 1;
         std::array<unsigned int, dim> k{};
         for (unsigned int d = 0; d < dim; ++d)
           total *= n;

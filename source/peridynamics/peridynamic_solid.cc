@@ -152,14 +152,15 @@ namespace hfpd
       return k;
     };
     std::unordered_map<long, std::vector<std::int32_t>> buckets;
-    const auto fill_buckets = [&]() {
+    const auto                                          fill_buckets = [&]() {
       buckets.clear();
       for (std::size_t j = 0; j < position.size(); ++j)
         buckets[key_of(bucket_of(position[j]))].push_back(j);
     };
     // Call visit(j, r) for every node j != i within the family radius of
     // node i.
-    const auto for_each_neighbour = [&](const std::size_t i, const auto &visit) {
+    const auto for_each_neighbour = [&](const std::size_t i,
+                                        const auto       &visit) {
       const auto            center = bucket_of(position[i]);
       std::array<long, dim> b;
       for (int o0 = -1; o0 <= 1; ++o0)
@@ -208,7 +209,8 @@ namespace hfpd
           for (std::size_t j = n_owned; j < position.size(); ++j)
             if (near[j] == (pass == 0))
               order.push_back(j);
-        n_family = n_owned + std::count(near.begin() + n_owned, near.end(), true);
+        n_family =
+          n_owned + std::count(near.begin() + n_owned, near.end(), true);
         const auto permute = [&](auto &array) {
           auto copy = array;
           for (std::size_t k = 0; k < order.size(); ++k)
@@ -225,9 +227,9 @@ namespace hfpd
     for (std::size_t i = 0; i < n_family; ++i)
       {
         for_each_neighbour(i, [&](const std::int32_t j, const double r) {
-          const double beta =
-            scene.partial_volumes ? partial.fraction(position[i], position[j]) :
-                                    1.;
+          const double beta = scene.partial_volumes ?
+                                partial.fraction(position[i], position[j]) :
+                                1.;
           if (beta == 0) // the cell lies outside the ball
             return;
           bonds.neighbour.push_back(j);
@@ -236,11 +238,10 @@ namespace hfpd
           // Decide the cut with the two ends in a fixed order, so that both
           // copies of a bond (on one rank or two) agree.
           const bool forward = global_index[i] < global_index[j];
-          bonds.broken.push_back(
-            scene.bond_is_cut(position[forward ? i : j],
-                              position[forward ? j : i]) ?
-              1 :
-              0);
+          bonds.broken.push_back(scene.bond_is_cut(position[forward ? i : j],
+                                                   position[forward ? j : i]) ?
+                                   1 :
+                                   0);
         });
         // Sort each family by the neighbours' global index, so that the sums
         // run in the same order whatever the partition.
@@ -354,7 +355,7 @@ namespace hfpd
               }
           }
     // The rank that holds the largest sends its bond's ends.
-    const auto          all = Utilities::MPI::min_max_avg(largest.stretch, comm);
+    const auto all = Utilities::MPI::min_max_avg(largest.stretch, comm);
     std::vector<double> ends(2 * dim);
     for (unsigned int d = 0; d < dim; ++d)
       {

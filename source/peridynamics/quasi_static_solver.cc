@@ -30,17 +30,16 @@ namespace hfpd
                         const double            t)
   {
     const std::string where = "solid (" + solver + "), step " +
-                              std::to_string(step) + ", t = " +
-                              std::to_string(t) + ": ";
+                              std::to_string(step) +
+                              ", t = " + std::to_string(t) + ": ";
     if (!std::isfinite(result.residual))
       throw NumericalError(where + "the residual is not finite.");
     if (result.iterations >= max_iterations &&
         result.residual > tolerance * scale)
-      throw NumericalError(where + "|r|/|r_0| = " +
-                           std::to_string(result.residual / scale) +
-                           " after " + std::to_string(result.iterations) +
-                           " iterations ('" + entry + "'); tolerance " +
-                           std::to_string(tolerance) + ".");
+      throw NumericalError(
+        where + "|r|/|r_0| = " + std::to_string(result.residual / scale) +
+        " after " + std::to_string(result.iterations) + " iterations ('" +
+        entry + "'); tolerance " + std::to_string(tolerance) + ".");
   }
 
   template <int dim>
@@ -59,7 +58,8 @@ namespace hfpd
   {
     u.assign(dim * solid.n_local_nodes(), 0.);
     alpha_p.assign(solid.n_local_nodes(), 0.);
-    external.assign(dim * solid.n_owned_nodes(), 0.); // residual() before a solve
+    external.assign(dim * solid.n_owned_nodes(),
+                    0.); // residual() before a solve
     if (prm.solid.solver == SolidSolver::adr)
       adr = std::make_unique<AdrSolver<dim>>(*this);
     else
@@ -128,10 +128,10 @@ namespace hfpd
   void
   QuasiStaticSolver<dim>::update_frozen()
   {
-    const auto       &bonds    = solid.families();
-    const std::size_t n_local  = solid.n_local_nodes();
-    const std::size_t n_family = solid.n_family_nodes();
-    const std::size_t n_owned  = solid.n_owned_nodes();
+    const auto         &bonds    = solid.families();
+    const std::size_t   n_local  = solid.n_local_nodes();
+    const std::size_t   n_family = solid.n_family_nodes();
+    const std::size_t   n_owned  = solid.n_owned_nodes();
     std::vector<double> anchored(n_local, 0.);
     for (std::size_t i = 0; i < n_local; ++i)
       for (unsigned int d = 0; d < dim; ++d)
@@ -167,8 +167,7 @@ namespace hfpd
         n_anchored = Utilities::MPI::sum<types::global_dof_index>(
           std::count(anchored.begin(), anchored.begin() + n_owned, 1.),
           solid.communicator());
-      }
-    while (n_anchored != previous);
+    } while (n_anchored != previous);
 
     // Nearly detached nodes: with most of its family broken, a node's
     // linearised OSB stiffness is no longer positive (for nu < 1/4 the
@@ -191,8 +190,9 @@ namespace hfpd
           is_frozen[dim * i + d] = bcs.constrained[dim * i + d] || !held;
         n_detached += (i < n_owned && !held);
       }
-    n_frozen_nodes = Utilities::MPI::sum<types::global_dof_index>(
-      n_detached, solid.communicator());
+    n_frozen_nodes =
+      Utilities::MPI::sum<types::global_dof_index>(n_detached,
+                                                   solid.communicator());
   }
 
   template <int dim>
@@ -272,7 +272,7 @@ namespace hfpd
       }
     if (newton)
       {
-        const auto result = newton->solve(u, scale, step, t, reduction);
+        const auto result        = newton->solve(u, scale, step, t, reduction);
         report.iterations        = result.iterations;
         report.linear_iterations = result.linear_iterations;
         report.residual          = result.residual / scale;
@@ -309,7 +309,7 @@ namespace hfpd
     if (broken > 0)
       {
         forces.update_broken_bonds();
-        cache_valid      = false;
+        cache_valid = false;
         ++tangent_revision_count;
         const auto scope = section(timer, "solid: detached nodes");
         update_frozen();
@@ -328,7 +328,7 @@ namespace hfpd
         total.solves += once.solves;
         total.iterations += once.iterations;
         total.linear_iterations += once.linear_iterations;
-        total.residual = once.residual;
+        total.residual                       = once.residual;
         const types::global_dof_index broken = break_bonds();
         total.bonds_broken += broken;
         if (broken == 0)
@@ -352,7 +352,8 @@ namespace hfpd
   {
     for (std::size_t i = 0; i < solid.n_owned_nodes(); ++i)
       for (unsigned int d = 0; d < dim; ++d)
-        du[dim * solid.global_index[i] + d] = u[dim * i + d] - u_old[dim * i + d];
+        du[dim * solid.global_index[i] + d] =
+          u[dim * i + d] - u_old[dim * i + d];
     du.compress(VectorOperation::insert);
   }
 

@@ -80,10 +80,9 @@ namespace hfpd
                   for (unsigned int a = 0; a < dim; ++a)
                     if (a != s / 2)
                       {
-                        const double x = solid.position[i][a];
-                        const bool   end =
-                          x <= scene.lower_left[a] + tiny ||
-                          x >= scene.upper_right[a] - tiny;
+                        const double x   = solid.position[i][a];
+                        const bool   end = x <= scene.lower_left[a] + tiny ||
+                                         x >= scene.upper_right[a] - tiny;
                         area *= end ? scene.dx / 2 : scene.dx;
                       }
                   for (unsigned int d = 0; d < dim; ++d)

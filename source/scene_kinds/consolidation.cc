@@ -38,9 +38,11 @@ namespace hfpd
       void
       setup(SceneFields<dim> &f) override
       {
-        fields        = &f;
-        consolidation = std::make_unique<MonolithicConsolidation<dim>>(
-          f.flow, *f.quasi_static, prm);
+        fields = &f;
+        consolidation =
+          std::make_unique<MonolithicConsolidation<dim>>(f.flow,
+                                                         *f.quasi_static,
+                                                         prm);
       }
 
       std::vector<std::string>
@@ -107,10 +109,10 @@ namespace hfpd
       }
 
     private:
-      const Parameters                              &prm;
-      SceneFields<dim>                              *fields = nullptr;
-      std::unique_ptr<MonolithicConsolidation<dim>>  consolidation;
-      typename MonolithicConsolidation<dim>::Report  report;
+      const Parameters                             &prm;
+      SceneFields<dim>                             *fields = nullptr;
+      std::unique_ptr<MonolithicConsolidation<dim>> consolidation;
+      typename MonolithicConsolidation<dim>::Report report;
     };
   } // namespace
 

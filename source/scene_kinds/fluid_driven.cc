@@ -2,13 +2,13 @@
 //
 // Injection at a point drives the crack. Each step follows the flow chart
 // of the paper's Fig. 3: the pressure with the skeleton's volume change,
-// the solid with bond breaking (StaggeredHydraulicFracture: the paper's
+// the solid with bond breaking (FlowSolidCoupling: the paper's
 // staggered step or the fixed-stress iteration), then, in the driver,
 // damage, zones, aperture and permeability for the next step. Unlike the
 // pressure-driven scene nothing is prescribed on the crack: its pressure
 // is what the injected fluid makes.
+#include <hfpd/coupled/flow_solid_coupling.h>
 #include <hfpd/coupled/fluid_driven_history.h>
-#include <hfpd/coupled/staggered_hydraulic_fracture.h>
 #include <hfpd/coupling/fracture_zone_cluster.h>
 #include <hfpd/point_evaluator.h>
 #include <hfpd/scene_kinds/scene_kind.h>
@@ -49,16 +49,17 @@ namespace hfpd
       void
       setup(SceneFields<dim> &f) override
       {
-        fields = &f;
-        staggered = std::make_unique<StaggeredHydraulicFracture<dim>>(
-          f.flow, *f.quasi_static, prm);
+        fields    = &f;
+        staggered = std::make_unique<FlowSolidCoupling<dim>>(f.flow,
+                                                             *f.quasi_static,
+                                                             prm);
         const auto       &scene = f.scene;
         const Point<dim> &x0    = scene.sources.front().location;
         mouth_normal[1]         = 1;
         if (!scene.initial_cracks.empty())
           {
-            const auto  &c = scene.initial_cracks.front();
-            const double t = c.length();
+            const auto  &c  = scene.initial_cracks.front();
+            const double t  = c.length();
             mouth_normal[0] = -(c.b[1] - c.a[1]) / t;
             mouth_normal[1] = (c.b[0] - c.a[0]) / t;
           }
@@ -75,12 +76,22 @@ namespace hfpd
       std::vector<std::string>
       statistics_columns() const override
       {
-        return {"injection_pressure", "crack_mouth_opening", "crack_length",
-                "crack_cells",        "crack_x_min",         "crack_x_max",
-                "crack_y_min",        "crack_y_max",         "max_aperture",
-                "bonds_broken",       "solid_solves",        "solid_iterations",
-                "solid_cg_iterations", "frozen_nodes",
-                "skeleton_volume_change", "coupling_iterations"};
+        return {"injection_pressure",
+                "crack_mouth_opening",
+                "crack_length",
+                "crack_cells",
+                "crack_x_min",
+                "crack_x_max",
+                "crack_y_min",
+                "crack_y_max",
+                "max_aperture",
+                "bonds_broken",
+                "solid_solves",
+                "solid_iterations",
+                "solid_cg_iterations",
+                "frozen_nodes",
+                "skeleton_volume_change",
+                "coupling_iterations"};
       }
 
       StepResult<dim>
@@ -191,13 +202,13 @@ namespace hfpd
       }
 
     private:
-      const Parameters                                 &prm;
-      SceneFields<dim>                                 *fields = nullptr;
-      std::unique_ptr<StaggeredHydraulicFracture<dim>> staggered;
-      typename StaggeredHydraulicFracture<dim>::Report report;
-      std::unique_ptr<PointEvaluator<dim>> injection_point, mouth_points;
-      Tensor<1, dim>                       mouth_normal;
-      std::unique_ptr<FluidDrivenHistory>  history;
+      const Parameters                       &prm;
+      SceneFields<dim>                       *fields = nullptr;
+      std::unique_ptr<FlowSolidCoupling<dim>> staggered;
+      typename FlowSolidCoupling<dim>::Report report;
+      std::unique_ptr<PointEvaluator<dim>>    injection_point, mouth_points;
+      Tensor<1, dim>                          mouth_normal;
+      std::unique_ptr<FluidDrivenHistory>     history;
       struct
       {
         double injection_pressure = 0, mouth_opening = 0;

@@ -8,9 +8,9 @@
 // grows its new fracture-zone nodes receive p_c too. The coupling is
 // one-way (the paper's Sect. 4.3): the skeleton's strain rate does not
 // enter the flow, unless 'Pressure driven/Two-way coupling = true', which
-// runs the step through StaggeredHydraulicFracture as the fluid-driven
+// runs the step through FlowSolidCoupling as the fluid-driven
 // scene does.
-#include <hfpd/coupled/staggered_hydraulic_fracture.h>
+#include <hfpd/coupled/flow_solid_coupling.h>
 #include <hfpd/coupling/fracture_zone_cluster.h>
 #include <hfpd/scene_kinds/scene_kind.h>
 
@@ -49,8 +49,9 @@ namespace hfpd
       {
         fields = &f;
         if (prm.pressure_driven.two_way)
-          staggered = std::make_unique<StaggeredHydraulicFracture<dim>>(
-            f.flow, *f.quasi_static, prm);
+          staggered = std::make_unique<FlowSolidCoupling<dim>>(f.flow,
+                                                               *f.quasi_static,
+                                                               prm);
       }
 
       std::vector<std::string>
@@ -79,7 +80,7 @@ namespace hfpd
             // Two-way: the flow also sees the skeleton's volume change.
             TimerOutput::Scope t(fields->timer,
                                  "staggered step (flow and solid)");
-            const auto both = staggered->advance(
+            const auto         both = staggered->advance(
               time, dt, fields->coupling, properties_changed, step);
             result.flow = both.flow;
             solid       = both.solid;
@@ -121,17 +122,18 @@ namespace hfpd
       std::vector<std::pair<std::string, double>>
       step_columns(const double time) override
       {
-        const auto extent = FractureZoneCluster<dim>::x_extent(
-          fields->tria, fields->coupling, fields->scene.dx);
+        const auto extent =
+          FractureZoneCluster<dim>::x_extent(fields->tria,
+                                             fields->coupling,
+                                             fields->scene.dx);
         return {{"crack_pressure", crack_pressure(time)},
-                          {"solid_solves", double(solid.solves)},
-                          {"solid_iterations", double(solid.iterations)},
-                          {"solid_cg_iterations",
-                           double(solid.linear_iterations)},
-                          {"bonds_broken", double(solid.bonds_broken)},
-                          {"frozen_nodes", double(solid.frozen_nodes)},
-                          {"fracture_zone_x_min", extent.first},
-                          {"fracture_zone_x_max", extent.second}};
+                {"solid_solves", double(solid.solves)},
+                {"solid_iterations", double(solid.iterations)},
+                {"solid_cg_iterations", double(solid.linear_iterations)},
+                {"bonds_broken", double(solid.bonds_broken)},
+                {"frozen_nodes", double(solid.frozen_nodes)},
+                {"fracture_zone_x_min", extent.first},
+                {"fracture_zone_x_max", extent.second}};
       }
 
       void
@@ -191,10 +193,10 @@ namespace hfpd
         fields->flow.set_crack_nodes(nodes);
       }
 
-      const Parameters                                 &prm;
-      SceneFields<dim>                                 *fields = nullptr;
-      std::unique_ptr<StaggeredHydraulicFracture<dim>> staggered;
-      typename QuasiStaticSolver<dim>::Report          solid;
+      const Parameters                       &prm;
+      SceneFields<dim>                       *fields = nullptr;
+      std::unique_ptr<FlowSolidCoupling<dim>> staggered;
+      typename QuasiStaticSolver<dim>::Report solid;
     };
   } // namespace
 

@@ -23,11 +23,12 @@ namespace hfpd
         "motion is undetermined); all sides are 'free' or 'traction'.");
     if (prm.solid.pore_pressure_force == PorePressureForce::finite_element &&
         !accepts_fe_pore_force())
-      throw InputError("entry 'Solid/Pore pressure force' = finite element is "
-                       "available in 'consolidation' scenes only (scene kind '" +
-                       prm.scene.kind +
-                       "'): a Q1 pressure cannot push crack faces apart; use "
-                       "'peridynamic'.");
+      throw InputError(
+        "entry 'Solid/Pore pressure force' = finite element is "
+        "available in 'consolidation' scenes only (scene kind '" +
+        prm.scene.kind +
+        "'): a Q1 pressure cannot push crack faces apart; use "
+        "'peridynamic'.");
     if (prm.fracture.aperture_model == ApertureModel::from_bonds &&
         !needs_solid())
       throw InputError("entry 'Fracture flow/Aperture model' = from bonds "

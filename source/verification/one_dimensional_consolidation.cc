@@ -36,10 +36,10 @@ namespace hfpd
       if (t > prm.time.end_time)
         throw InputError("entry 'Verification/Check times': " +
                          std::to_string(t) + " lies after 'Time/End time'.");
-    a = (1 + nu) * (1 - 2 * nu) / (E * (1 - nu));
-    b = a / (1 + a * alpha * alpha / S);
-    v = (a - b) / (a * alpha);
-    c = m.permeability / ((a * alpha * alpha + S) * m.fluid_viscosity);
+    a  = (1 + nu) * (1 - 2 * nu) / (E * (1 - nu));
+    b  = a / (1 + a * alpha * alpha / S);
+    v  = (a - b) / (a * alpha);
+    c  = m.permeability / ((a * alpha * alpha + S) * m.fluid_viscosity);
     x0 = scene.lower_left[0];
     L  = scene.upper_right[0] - x0;
     P0 = prm.verification.reference_pressure;
@@ -159,8 +159,8 @@ namespace hfpd
     const double tolerance = prm.verification.tolerance;
     out << "Verification: 1D consolidation (paper Ex. 1), theta = "
         << prm.time.theta << ", dt = " << prm.time.time_step
-        << " s; v = " << std::setprecision(6) << v << ", c = " << c
-        << " m^2/s" << std::endl;
+        << " s; v = " << std::setprecision(6) << v << ", c = " << c << " m^2/s"
+        << std::endl;
     double worst_p = 0, worst_u = 0;
     for (const auto &check : checks)
       {
@@ -168,9 +168,10 @@ namespace hfpd
           std::abs(check.settlement / check.settlement_reference - 1);
         out << "  t = " << std::fixed << std::setprecision(1) << std::setw(6)
             << check.time << " s: max |p/P0 - exact| = " << std::setprecision(4)
-            << check.max_pressure_error << "; top settlement u/(aP0L) = "
-            << check.settlement << " (exact " << check.settlement_reference
-            << ", rel. error " << u_error << ")" << std::endl;
+            << check.max_pressure_error
+            << "; top settlement u/(aP0L) = " << check.settlement << " (exact "
+            << check.settlement_reference << ", rel. error " << u_error << ")"
+            << std::endl;
         if (check.time > 0)
           {
             worst_p = std::max(worst_p, check.max_pressure_error);
@@ -189,11 +190,13 @@ namespace hfpd
   void
   OneDimensionalConsolidation<dim>::setup(const SceneFields<dim> &f)
   {
-    fields             = &f;
-    pressure_evaluator = std::make_unique<PointEvaluator<dim>>(
-      f.flow.dof_handler(), pressure_points());
-    displacement_evaluator = std::make_unique<PointEvaluator<dim>>(
-      f.flow.dof_handler(), displacement_points());
+    fields = &f;
+    pressure_evaluator =
+      std::make_unique<PointEvaluator<dim>>(f.flow.dof_handler(),
+                                            pressure_points());
+    displacement_evaluator =
+      std::make_unique<PointEvaluator<dim>>(f.flow.dof_handler(),
+                                            displacement_points());
   }
 
   template <int dim>

@@ -28,10 +28,10 @@ namespace hfpd
   void
   SingleCrackDiffusionCheck<dim>::setup(const SceneFields<dim> &f)
   {
-    fields                 = &f;
-    const auto  &coupling  = f.coupling;
-    const double aperture  = coupling.given_aperture();
-    const double D         = coupling.fracture_permeability(aperture, scene.dx) /
+    fields                = &f;
+    const auto  &coupling = f.coupling;
+    const double aperture = coupling.given_aperture();
+    const double D        = coupling.fracture_permeability(aperture, scene.dx) /
                      (prm.material.fluid_viscosity *
                       coupling.fracture_storage(aperture, scene.dx));
     for (const double T_d : prm.verification.dimensionless_times)
@@ -101,7 +101,8 @@ namespace hfpd
               std::vector<double> row;
               for (unsigned int d = 0; d < dim; ++d)
                 row.push_back(points[i][d]);
-              row.insert(row.end(), {time.current(), computed, reference, error});
+              row.insert(row.end(),
+                         {time.current(), computed, reference, error});
               csv.row("P/P0", row);
             }
         }

@@ -51,11 +51,11 @@ namespace hfpd
     // A dry crack under remote stress is compared at that stress.
     remote    = scene.remote_stress != nullptr;
     load_name = remote ? "sigma" : "p";
-    x_c = 0.5 * (crack.a[0] + crack.b[0]);
-    y_c = crack.a[1];
+    x_c       = 0.5 * (crack.a[0] + crack.b[0]);
+    y_c       = crack.a[1];
     // The node rows just above and below the crack line.
     const double y0 = scene.lower_left[1], dx = scene.dx;
-    const double k  = (y_c - y0) / dx;
+    const double k = (y_c - y0) / dx;
     if (std::abs(k - std::round(k)) < 1e-6)
       throw InputError("entry 'Cracks/Initial cracks': for 'sneddon' the "
                        "crack must lie between node rows, not on one (y = " +
@@ -80,9 +80,10 @@ namespace hfpd
     // (x, z) -> u_y on the row above and below; gathered on every rank.
     std::vector<double> local; // x, +1/-1, u_y
     const double        tol = 1e-6 * scene.dx;
-    const double z_mid = dim == 3 ? 0.5 * (scene.lower_left[dim - 1] +
-                                           scene.upper_right[dim - 1]) :
-                                    0.;
+    const double        z_mid =
+      dim == 3 ?
+               0.5 * (scene.lower_left[dim - 1] + scene.upper_right[dim - 1]) :
+               0.;
     for (std::size_t i = 0; i < solid.n_owned_nodes(); ++i)
       {
         const auto &x = solid.position[i];
@@ -93,11 +94,9 @@ namespace hfpd
         const bool above = std::abs(x[1] - y_above) < tol;
         const bool below = std::abs(x[1] - y_below) < tol;
         if (above || below)
-          local.insert(local.end(),
-                       {x[0], above ? 1. : -1., u[dim * i + 1]});
+          local.insert(local.end(), {x[0], above ? 1. : -1., u[dim * i + 1]});
       }
-    const auto all =
-      Utilities::MPI::all_gather(solid.communicator(), local);
+    const auto all = Utilities::MPI::all_gather(solid.communicator(), local);
     std::map<long, std::pair<double, double>> rows; // x index -> (up, down)
     for (const auto &part : all)
       for (std::size_t k = 0; k < part.size(); k += 3)
@@ -105,7 +104,8 @@ namespace hfpd
           const long key = std::lround(part[k] / scene.dx);
           (part[k + 1] > 0 ? rows[key].first : rows[key].second) = part[k + 2];
         }
-    const double E = prm.material.youngs_modulus, nu = prm.material.poissons_ratio;
+    const double E       = prm.material.youngs_modulus,
+                 nu      = prm.material.poissons_ratio;
     const auto   largest = solid.largest_intact_stretch(u);
     const double s_max   = largest.stretch;
     // Under remote stress the two node rows also move apart by the
@@ -113,11 +113,10 @@ namespace hfpd
     // opening, which Sneddon's solution describes, is what remains.
     // eps_yy = (1 - nu^2) sigma/E in plane strain with sigma_xx = 0, sigma/E
     // in 3D uniaxial stress.
-    const double uniform =
-      remote ?
-        0.5 * (dim == 2 ? 1 - nu * nu : 1.) * p / E * (y_above - y_below) :
-        0.;
-    Check      check{time,
+    const double uniform = remote ? 0.5 * (dim == 2 ? 1 - nu * nu : 1.) * p /
+                                      E * (y_above - y_below) :
+                                    0.;
+    Check        check{time,
                 p,
                 0.,
                 0.,
@@ -132,21 +131,30 @@ namespace hfpd
       check.first_break_estimate = 0;
     else
       csv.row("first_break_estimate",
-              centre_row(time,
-                         check.first_break_estimate,
-                         griffith_pressure(E, nu, prm.material.fracture_energy, l_c)));
-    double       best_centre = 1e300;
+              centre_row(
+                time,
+                check.first_break_estimate,
+                griffith_pressure(E, nu, prm.material.fracture_energy, l_c)));
+    double best_centre = 1e300;
     for (const auto &[key, ud] : rows)
       {
         const double x         = key * scene.dx;
         const double computed  = 0.5 * (ud.first - ud.second) - uniform;
         const double reference = sneddon_half_opening(x - x_c, p, l_c, E, nu);
         csv.row("half_opening",
-                dim == 2 ?
-                  std::vector<double>{x, y_c, time, computed, reference,
-                                      std::abs(computed - reference)} :
-                  std::vector<double>{x, y_c, z_mid, time, computed, reference,
-                                      std::abs(computed - reference)});
+                dim == 2 ? std::vector<double>{x,
+                                               y_c,
+                                               time,
+                                               computed,
+                                               reference,
+                                               std::abs(computed - reference)} :
+                           std::vector<double>{x,
+                                               y_c,
+                                               z_mid,
+                                               time,
+                                               computed,
+                                               reference,
+                                               std::abs(computed - reference)});
         if (std::abs(x - x_c) <= 0.8 * l_c + 1e-9)
           check.max_relative_error =
             std::max(check.max_relative_error,
@@ -176,7 +184,8 @@ namespace hfpd
   {
     std::vector<double> row = {x_c, y_c};
     if (dim == 3)
-      row.push_back(0.5 * (scene.lower_left[dim - 1] + scene.upper_right[dim - 1]));
+      row.push_back(0.5 *
+                    (scene.lower_left[dim - 1] + scene.upper_right[dim - 1]));
     row.insert(row.end(),
                {time, computed, reference, std::abs(computed - reference)});
     return row;
@@ -191,9 +200,9 @@ namespace hfpd
   {
     if (initiation_time >= 0)
       return;
-    initiation_time       = time;
-    initiation_pressure   = p;
-    initiation_resolution = dp;
+    initiation_time        = time;
+    initiation_pressure    = p;
+    initiation_resolution  = dp;
     const double reference = 59.235e6; // the paper's, Sect. 4.3
     csv.row("initiation_pressure", centre_row(time, p, reference));
   }
@@ -208,7 +217,8 @@ namespace hfpd
       return;
     propagation_time     = time;
     propagation_pressure = p;
-    const double E = prm.material.youngs_modulus, nu = prm.material.poissons_ratio;
+    const double E       = prm.material.youngs_modulus,
+                 nu      = prm.material.poissons_ratio;
     const double reference =
       griffith_pressure(E, nu, prm.material.fracture_energy, l_c);
     csv.row("propagation_pressure", centre_row(time, p, reference));
@@ -251,8 +261,9 @@ namespace hfpd
                      load(t),
                      fields->quasi_static->critical_stretch(),
                      csv);
-    const auto extent =
-      FractureZoneCluster<dim>::x_extent(fields->tria, fields->coupling, scene.dx);
+    const auto extent = FractureZoneCluster<dim>::x_extent(fields->tria,
+                                                           fields->coupling,
+                                                           scene.dx);
     if (extent.first < notch.first - 0.5 * scene.dx ||
         extent.second > notch.second + 0.5 * scene.dx)
       record_propagation(t, load(t), csv);
@@ -265,8 +276,9 @@ namespace hfpd
   void
   SneddonOpening<dim>::print_summary(ConditionalOStream &out) const
   {
-    const double E = prm.material.youngs_modulus, nu = prm.material.poissons_ratio;
-    const auto   in_mpa = [](const double v) {
+    const double E    = prm.material.youngs_modulus,
+                 nu   = prm.material.poissons_ratio;
+    const auto in_mpa = [](const double v) {
       std::ostringstream s;
       s << std::fixed << std::setprecision(3) << v / 1e6;
       return s.str();
@@ -277,12 +289,13 @@ namespace hfpd
         << (remote ? ", dry crack under the remote stress sigma" : "")
         << std::endl;
     for (const auto &c : checks)
-      out << "  " << load_name << " = " << std::fixed << std::setprecision(3) << c.pressure / 1e6
-          << " MPa (t = " << std::setprecision(3) << c.time
+      out << "  " << load_name << " = " << std::fixed << std::setprecision(3)
+          << c.pressure / 1e6 << " MPa (t = " << std::setprecision(3) << c.time
           << " s): centre half opening " << std::scientific
           << std::setprecision(4) << c.centre_opening << " m, Sneddon "
-          << c.centre_reference << " m; max |u/u_S - 1| at |x| <= 0.8 l_c = "
-          << std::fixed << std::setprecision(4) << c.max_relative_error
+          << c.centre_reference
+          << " m; max |u/u_S - 1| at |x| <= 0.8 l_c = " << std::fixed
+          << std::setprecision(4) << c.max_relative_error
           << " (target <= " << prm.verification.tolerance << "): "
           << (c.max_relative_error <= prm.verification.tolerance ? "met" :
                                                                    "NOT met")
@@ -290,21 +303,22 @@ namespace hfpd
           << "    largest intact-bond stretch " << std::scientific
           << std::setprecision(4) << c.largest_stretch << ", bond ("
           << std::fixed << std::setprecision(4) << c.largest_stretch_from
-          << ")-(" << c.largest_stretch_to << "); s_c = " << std::scientific << c.s_c
-          << ": "
+          << ")-(" << c.largest_stretch_to << "); s_c = " << std::scientific
+          << c.s_c << ": "
           << (c.first_break_estimate > 0 ?
                 "with the load proportional to " + load_name +
                   " the first bond breaks at " +
                   in_mpa(c.first_break_estimate) + " MPa" :
-                std::string("bonds have broken by then: no first-break estimate"))
+                std::string(
+                  "bonds have broken by then: no first-break estimate"))
           << std::endl;
     const double griffith =
       griffith_pressure(E, nu, prm.material.fracture_energy, l_c);
     if (initiation_time >= 0)
-      out << "  initiation: " << load_name << " = " << std::fixed << std::setprecision(3)
-          << initiation_pressure / 1e6 << " MPa (resolution "
-          << initiation_resolution / 1e6 << " MPa) at t = "
-          << std::setprecision(2) << initiation_time
+      out << "  initiation: " << load_name << " = " << std::fixed
+          << std::setprecision(3) << initiation_pressure / 1e6
+          << " MPa (resolution " << initiation_resolution / 1e6
+          << " MPa) at t = " << std::setprecision(2) << initiation_time
           << " s; paper 59.235 MPa, Griffith " << std::setprecision(2)
           << griffith / 1e6 << " MPa" << std::endl;
     else
@@ -313,8 +327,7 @@ namespace hfpd
           << std::endl;
     if (propagation_time >= 0)
       out << "  propagation (fracture zone beyond the notch): " << load_name
-          << " = "
-          << std::setprecision(3) << propagation_pressure / 1e6
+          << " = " << std::setprecision(3) << propagation_pressure / 1e6
           << " MPa at t = " << std::setprecision(2) << propagation_time
           << " s; Griffith " << griffith / 1e6 << " MPa" << std::endl;
     else if (initiation_time >= 0)
@@ -325,9 +338,9 @@ namespace hfpd
       {
         const double left = x_c - tip_min, right = tip_max - x_c;
         out << "  final tips: x = " << std::setprecision(4) << tip_min
-            << " and " << tip_max << " m; |right - left|/dx = "
-            << std::setprecision(2) << std::abs(right - left) / scene.dx
-            << " (target <= 2): "
+            << " and " << tip_max
+            << " m; |right - left|/dx = " << std::setprecision(2)
+            << std::abs(right - left) / scene.dx << " (target <= 2): "
             << (std::abs(right - left) <= 2 * scene.dx + 1e-9 ? "met" :
                                                                 "NOT met")
             << std::endl;

@@ -1,5 +1,5 @@
-#include <hfpd/verification/verification_parameters.h>
 #include <hfpd/plugin_registry.h>
+#include <hfpd/verification/verification_parameters.h>
 
 namespace hfpd
 {

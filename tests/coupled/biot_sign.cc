@@ -21,8 +21,8 @@ using namespace dealii;
 double
 centre_pressure(const std::string &text, const double dt)
 {
-  const hfpd::Parameters &prm = parameters_from(text);
-  hfpd::Scene<2>         scene(prm);
+  const hfpd::Parameters                 &prm = parameters_from(text);
+  hfpd::Scene<2>                          scene(prm);
   parallel::distributed::Triangulation<2> tria(MPI_COMM_WORLD);
   scene.create_mesh(tria);
   hfpd::DarcyFlow<2> flow(scene, prm, tria);
@@ -45,7 +45,8 @@ square(const std::string &solid_sides,
 {
   std::string sides;
   for (const char *side : {"Left", "Right", "Bottom", "Top"})
-    sides += std::string(" subsection ") + side + "\n" + solid_sides + "\n end\n";
+    sides +=
+      std::string(" subsection ") + side + "\n" + solid_sides + "\n end\n";
   return "subsection Scene\n set Kind = consolidation\nend\n"
          "subsection Geometry\n set Upper right corner = 0.4, 0.4\n"
          " set Grid spacing dx = 0.02\nend\n"
@@ -64,34 +65,34 @@ int
 main(int argc, char **argv)
 {
   Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
-  std::ofstream                   &log = initlog();
-  const double alpha = 0.8, S = 1e-9, eps = 1e-4;
-  const double undrained = -2 * alpha * eps / S;
+  std::ofstream                   &log   = initlog();
+  const double                     alpha = 0.8, S = 1e-9, eps = 1e-4;
+  const double                     undrained = -2 * alpha * eps / S;
   for (const std::string force : {"peridynamic", "finite element"})
     {
       log << "pore-pressure force '" << force << "':" << std::endl;
       for (const double sign : {1., -1.})
         {
           const std::string value = std::to_string(sign * eps);
-          const double      p     = centre_pressure(
-            square("  set Type = displacement\n  set Value = " + value +
-                     "*x; " + value + "*y",
-                   force,
-                   ""),
-            0.);
+          const double      p =
+            centre_pressure(square("  set Type = displacement\n  set Value = " +
+                                     value + "*x; " + value + "*y",
+                                   force,
+                                   ""),
+                            0.);
           log << "  " << (sign > 0 ? "expansion  " : "compression")
               << " eps = " << std::setw(6) << sign * eps
-              << ": p/(-2 alpha eps/S) = " << std::fixed
-              << std::setprecision(8) << p / (sign * undrained)
-              << ", p " << (p < 0 ? "< 0 (lowered)" : "> 0 (raised)")
-              << std::endl;
+              << ": p/(-2 alpha eps/S) = " << std::fixed << std::setprecision(8)
+              << p / (sign * undrained) << ", p "
+              << (p < 0 ? "< 0 (lowered)" : "> 0 (raised)") << std::endl;
           log.unsetf(std::ios_base::floatfield);
         }
-      const double p = centre_pressure(
-        square("  set Type = fixed", force,
-               "subsection Injection\n set Points = 0.2, 0.2\n"
-               " set Rates = 1e-6\nend\n"),
-        1.);
+      const double p =
+        centre_pressure(square("  set Type = fixed",
+                               force,
+                               "subsection Injection\n set Points = 0.2, 0.2\n"
+                               " set Rates = 1e-6\nend\n"),
+                        1.);
       log << "  injection at the centre, fixed skeleton: p "
           << (p > 0 ? "> 0 (raised)" : "<= 0 (WRONG)") << std::endl;
     }

@@ -16,17 +16,20 @@ int
 main(int argc, char **argv)
 {
   dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
-  std::ofstream                           &log = initlog();
-  const double                             s_c = 1e-3;
-  const auto bond = [&](const char *name, const double xi_x, const double xi_y,
-                        const double eta_x, const double eta_y) {
+  std::ofstream                           &log  = initlog();
+  const double                             s_c  = 1e-3;
+  const auto                               bond = [&](const char  *name,
+                        const double xi_x,
+                        const double xi_y,
+                        const double eta_x,
+                        const double eta_y) {
     Tensor<1, 2> xi, eta;
-    xi[0]        = xi_x;
-    xi[1]        = xi_y;
-    eta[0]       = eta_x;
-    eta[1]       = eta_y;
+    xi[0]               = xi_x;
+    xi[1]               = xi_y;
+    eta[0]              = eta_x;
+    eta[1]              = eta_y;
     bool         counts = false;
-    const double a      = hfpd::bond_aperture(xi, eta, s_c, counts);
+    const double a = hfpd::bond_aperture(xi, eta, s_c, counts);
     log << std::left << std::setw(34) << name << " a_ij = " << std::setw(13)
         << a << (counts ? " counts" : " does not count") << std::endl;
   };
@@ -42,11 +45,11 @@ main(int argc, char **argv)
   // node rows); the nodes above the crack move up by w. Every node with a
   // broken vertical-ish bond then sees a_ij = w xi_y/|xi|, and its
   // aperture is their mean; nodes far from the crack have none.
-  PdSetup<2> setup(square_box(0.2, 0.01) +
+  PdSetup<2>          setup(square_box(0.2, 0.01) +
                    "subsection Cracks\n set Initial cracks = 0, 0.105 : "
-                   "0.2, 0.105\nend\n");
-  auto        &solid = *setup.solid;
-  const double w     = 2e-4;
+                            "0.2, 0.105\nend\n");
+  auto               &solid = *setup.solid;
+  const double        w     = 2e-4;
   std::vector<double> u(2 * solid.n_local_nodes(), 0.);
   for (std::size_t i = 0; i < solid.n_local_nodes(); ++i)
     if (solid.position[i][1] > 0.105)

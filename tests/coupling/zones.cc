@@ -14,10 +14,10 @@ main(int argc, char **argv)
   std::ofstream                           &log = initlog();
   const hfpd::Parameters                  &prm = parameters_from(
     "subsection Material\n set Biot coefficient alpha = 0.8\n"
-                      " set Porosity n_r = 0.2\n set Permeability k_r = 1e-15\n"
-                      " set Fluid bulk modulus K_w = 2e9\n set Young's modulus E = 3e9\n"
-                      " set Poisson's ratio nu = 0.25\nend\n"
-                      "subsection Fracture flow\n set Aperture a = 1e-4\nend\n");
+                     " set Porosity n_r = 0.2\n set Permeability k_r = 1e-15\n"
+                     " set Fluid bulk modulus K_w = 2e9\n set Young's modulus E = 3e9\n"
+                     " set Poisson's ratio nu = 0.25\nend\n"
+                     "subsection Fracture flow\n set Aperture a = 1e-4\nend\n");
   const Coupling coupling(prm);
   const double   k_f = 1e-8 / 12., s_f = 1. / 2e9;
   // Eq. 2.2.2 with E8: K = E/(3(1 - 2 nu)) = 2e9.

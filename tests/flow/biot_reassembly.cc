@@ -23,10 +23,10 @@ main(int argc, char **argv)
   std::ofstream                   &log = initlog();
   const hfpd::Parameters          &prm = parameters_from(
     "subsection Geometry\n set Upper right corner = 0.4, 0.4\n"
-              " set Grid spacing dx = 0.02\nend\n"
-              "subsection Material\n set Biot coefficient alpha = 0.8\nend\n");
-  FlowSetup   setup(prm);
-  const auto &dofs = setup.flow.dof_handler();
+             " set Grid spacing dx = 0.02\nend\n"
+             "subsection Material\n set Biot coefficient alpha = 0.8\nend\n");
+  FlowSetup                   setup(prm);
+  const auto                 &dofs = setup.flow.dof_handler();
   hfpd::BiotCouplingMatrix<2> biot(dofs);
 
   std::map<types::global_dof_index, Point<2>> points;
@@ -40,7 +40,7 @@ main(int argc, char **argv)
       du[2 * g + d] = eps * points.at(g)[d];
   du.compress(VectorOperation::insert);
 
-  double     first = 0;
+  double     first  = 0;
   const auto report = [&](const std::string &what) {
     const double norm = biot.transpose().frobenius_norm();
     if (first == 0)
@@ -63,8 +63,9 @@ main(int argc, char **argv)
     damage(dofs.locally_owned_dofs(), relevant, MPI_COMM_WORLD);
   for (const auto g : dofs.locally_owned_dofs())
     owned_damage[g] =
-      (points.at(g)[0] <= 0.04 + 1e-12 && points.at(g)[1] <= 0.04 + 1e-12) ? 1. :
-                                                                              0.;
+      (points.at(g)[0] <= 0.04 + 1e-12 && points.at(g)[1] <= 0.04 + 1e-12) ?
+        1. :
+        0.;
   owned_damage.compress(VectorOperation::insert);
   damage = owned_damage;
   setup.coupling.update(dofs, &damage);

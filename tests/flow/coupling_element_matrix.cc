@@ -40,11 +40,13 @@ main(int argc, char **argv)
       for (unsigned int d = 0; d < 2; ++d)
         for (unsigned int j = 0; j < 4; ++j)
           {
-            const double s    = at_high(j, d) ? 1. : -1.;
-            const double hand = s * (at_high(i, 1 - d) == at_high(j, 1 - d) ? 2 : 1);
+            const double s = at_high(j, d) ? 1. : -1.;
+            const double hand =
+              s * (at_high(i, 1 - d) == at_high(j, 1 - d) ? 2 : 1);
             const double value = 12 * C(i, 2 * j + d) / h;
-            error = std::max(error, std::abs(value - hand));
-            log << std::setw(4) << std::round(value) << (j == 3 && d == 0 ? "  |" : "");
+            error              = std::max(error, std::abs(value - hand));
+            log << std::setw(4) << std::round(value)
+                << (j == 3 && d == 0 ? "  |" : "");
           }
       log << std::endl;
     }

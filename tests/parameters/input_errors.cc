@@ -15,8 +15,9 @@ void
 check_scene(const hfpd::Parameters &prm)
 {
   const hfpd::Scene<dim> scene(prm);
-  hfpd::SceneKind<dim>::registry().create(prm.scene.kind, prm)->check(scene,
-                                                                      prm);
+  hfpd::SceneKind<dim>::registry()
+    .create(prm.scene.kind, prm)
+    ->check(scene, prm);
   if (prm.verification.exact_solution != "none")
     hfpd::ExactSolutionCheck<dim>::registry().create(
       prm.verification.exact_solution, scene, prm);
@@ -99,9 +100,10 @@ main(int argc, char **argv)
             "subsection Scene\n set Kind = fluid driven\nend\n"
             "subsection Solid boundary conditions\n subsection Left\n"
             "  set Type = fixed\n end\nend\n");
-  try_input(log,
-            "aperture from bonds in a flow-only scene",
-            "subsection Fracture flow\n set Aperture model = from bonds\nend\n");
+  try_input(
+    log,
+    "aperture from bonds in a flow-only scene",
+    "subsection Fracture flow\n set Aperture model = from bonds\nend\n");
   try_input(log,
             "remote stress without the Sneddon check",
             "subsection Verification\n set Remote stress = 1e6*t\nend\n");

@@ -16,10 +16,10 @@ main(int argc, char **argv)
 {
   Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
   std::ofstream                   &log = initlog();
-  PdSetup<2> setup(square_box(0.4, 0.02));
-  auto        &solid = *setup.solid;
-  const double eps = 1e-3, s_c = 0.6e-3, dx = 0.02;
-  std::vector<double> u(2 * solid.n_local_nodes(), 0.);
+  PdSetup<2>                       setup(square_box(0.4, 0.02));
+  auto                            &solid = *setup.solid;
+  const double                     eps = 1e-3, s_c = 0.6e-3, dx = 0.02;
+  std::vector<double>              u(2 * solid.n_local_nodes(), 0.);
   for (std::size_t k = 0; k < solid.n_local_nodes(); ++k)
     u[2 * k] = eps * solid.position[k][0];
 
@@ -37,7 +37,7 @@ main(int argc, char **argv)
   const auto broken_first = solid.break_bonds(u, s_c);
   const auto broken_again = solid.break_bonds(u, s_c);
 
-  const auto  &bonds = solid.families();
+  const auto  &bonds      = solid.families();
   unsigned int n_interior = 0, n_wrong = 0;
   for (std::size_t i = 0; i < solid.n_owned_nodes(); ++i)
     {

@@ -11,7 +11,7 @@ main(int argc, char **argv)
 {
   dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
   std::ofstream                           &log = initlog();
-  using P = dealii::Point<2>;
+  using P                                      = dealii::Point<2>;
   const hfpd::LineSegment crack{P(0, 0), P(1, 0)}; // left side is y > 0
   const struct
   {

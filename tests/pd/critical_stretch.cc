@@ -1,9 +1,9 @@
 // Critical stretch from the fracture energy, with the factor pi of erratum
 // E1 in plane strain: s_c = sqrt(5 pi Gc/(12 E delta)); 3D:
 // sqrt(5 Gc/(6 E delta)). Against the values of physics.md section 2.
-#include <hfpd/peridynamics/quasi_static_solver.h>
-
 #include <deal.II/base/mpi.h>
+
+#include <hfpd/peridynamics/quasi_static_solver.h>
 
 #include "../tests.h"
 
@@ -22,7 +22,11 @@ main(int argc, char **argv)
                         {"Ex. 3 mesh 2", 2, 2700, 210e9, 0.015, 1.0592e-3},
                         {"Ex. 4", 2, 10, 14.4e9, 0.15, 7.78e-5},
                         {"Ex. 5/6", 2, 100, 1e8, 0.03, 6.61e-3},
-                        {"3D, Ex. 3 material", 3, 2700, 210e9, 0.03,
+                        {"3D, Ex. 3 material",
+                         3,
+                         2700,
+                         210e9,
+                         0.03,
                          std::sqrt(5 * 2700 / (6 * 210e9 * 0.03))}};
   for (const auto &c : cases)
     {

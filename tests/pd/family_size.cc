@@ -14,8 +14,8 @@ template <int dim>
 void
 check(std::ofstream &log)
 {
-  const std::string      box = dim == 2 ? "0, 0" : "0, 0, 0";
-  const std::string      top = dim == 2 ? "1, 1" : "1, 1, 1";
+  const std::string       box = dim == 2 ? "0, 0" : "0, 0, 0";
+  const std::string       top = dim == 2 ? "1, 1" : "1, 1, 1";
   const hfpd::Parameters &prm = parameters_from(
     "set Dimension = " + std::to_string(dim) +
     "\nsubsection Geometry\n set Lower left corner = " + box +

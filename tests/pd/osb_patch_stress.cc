@@ -17,18 +17,18 @@ template <int dim>
 void
 check(std::ofstream &log, const std::string &volume_correction)
 {
-  const std::string upper = dim == 2 ? "0.2, 0.2" : "0.2, 0.2, 0.2";
-  const std::string lower = dim == 2 ? "0, 0" : "0, 0, 0";
-  PdSetup<dim>      setup("set Dimension = " + std::to_string(dim) +
-                     "\nsubsection Geometry\n set Lower left corner = " + lower +
-                     "\n set Upper right corner = " + upper +
+  const std::string        upper = dim == 2 ? "0.2, 0.2" : "0.2, 0.2, 0.2";
+  const std::string        lower = dim == 2 ? "0, 0" : "0, 0, 0";
+  PdSetup<dim>             setup("set Dimension = " + std::to_string(dim) +
+                     "\nsubsection Geometry\n set Lower left corner = " +
+                     lower + "\n set Upper right corner = " + upper +
                      "\n set Grid spacing dx = 0.02\nend\n"
-                     "subsection Peridynamics\n set Volume correction = " +
+                                 "subsection Peridynamics\n set Volume correction = " +
                      volume_correction + "\nend\n");
-  const auto &solid = *setup.solid;
+  const auto              &solid = *setup.solid;
   hfpd::OsbForceState<dim> forces(solid, 210e9, 0.3);
-  const double lambda = 210e9 * 0.3 / (1.3 * 0.4), mu = 210e9 / 2.6;
-  Point<dim>   centre;
+  const double             lambda = 210e9 * 0.3 / (1.3 * 0.4), mu = 210e9 / 2.6;
+  Point<dim>               centre;
   for (unsigned int d = 0; d < dim; ++d)
     centre[d] = 0.1;
   const long i = setup.owned_node_at(centre);
@@ -54,9 +54,9 @@ check(std::ofstream &log, const std::string &volume_correction)
         for (unsigned int a = 0; a < dim; ++a)
           for (unsigned int b = a; b < dim; ++b)
             if (std::abs(hooke[a][b]) > 1e-6 * hooke.norm())
-              worst = std::max(worst,
-                               std::abs(sigma[a][b] / hooke[a][b] - 1));
-        theta_error = std::abs(theta[i] - trace(eps)) / std::abs(trace(eps) + 1e-300);
+              worst = std::max(worst, std::abs(sigma[a][b] / hooke[a][b] - 1));
+        theta_error =
+          std::abs(theta[i] - trace(eps)) / std::abs(trace(eps) + 1e-300);
         log << "  " << name << ": sigma_xx = " << std::setprecision(6)
             << sigma[0][0] / 1e6 << " MPa (Hooke " << hooke[0][0] / 1e6
             << "), sigma_yy = " << sigma[1][1] / 1e6 << " (Hooke "
@@ -72,24 +72,24 @@ check(std::ofstream &log, const std::string &volume_correction)
             << "; max " << worst << std::defaultfloat;
         if (trace(eps) != 0)
           log << ", |theta - tr eps|/tr eps = " << std::scientific
-              << std::setprecision(1) << (theta_error < 1e-13 ? 0. : theta_error)
-              << std::defaultfloat;
+              << std::setprecision(1)
+              << (theta_error < 1e-13 ? 0. : theta_error) << std::defaultfloat;
         log << std::endl;
       }
     return worst;
   };
   SymmetricTensor<2, dim> uniaxial, shear, isotropic;
-  uniaxial[0][0] = 1e-3;
-  shear[0][1]    = 1e-3;
-  isotropic      = 1e-3 * unit_symmetric_tensor<dim>();
+  uniaxial[0][0]     = 1e-3;
+  shear[0][1]        = 1e-3;
+  isotropic          = 1e-3 * unit_symmetric_tensor<dim>();
   const double e_uni = apply(uniaxial, "uniaxial eps_xx = 1e-3");
   const double e_sh  = apply(shear, "pure shear eps_xy = 1e-3");
   const double e_iso = apply(isotropic, "isotropic eps = 1e-3 I");
   if (i >= 0)
-    log << "  targets (every nonzero component): uniaxial <= 1 % " << (e_uni <= 0.01 ? "met" : "NOT met")
-        << ", shear <= 2.5 % " << (e_sh <= 0.025 ? "met" : "NOT met")
-        << ", isotropic round-off " << (e_iso <= 1e-12 ? "met" : "NOT met")
-        << std::endl;
+    log << "  targets (every nonzero component): uniaxial <= 1 % "
+        << (e_uni <= 0.01 ? "met" : "NOT met") << ", shear <= 2.5 % "
+        << (e_sh <= 0.025 ? "met" : "NOT met") << ", isotropic round-off "
+        << (e_iso <= 1e-12 ? "met" : "NOT met") << std::endl;
 
   // Rigid-body motion: a translation plus an infinitesimal rotation.
   std::vector<double> u(dim * solid.n_local_nodes()), theta, f;

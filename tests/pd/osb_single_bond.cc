@@ -2,8 +2,9 @@
 // rest except node j, the right-hand neighbour of an interior node i, which
 // moves by eta = 1e-6 m along the bond. The test recomputes F_i from the
 // textbook plane-strain form of Le et al. (physics.md section 2):
-//   t_ij = 2 (kappa + mu/3) theta_i w |xi|/m_i + 8 mu w (e - theta_i |xi|/2)/m_i,
-//   theta_i = (2/m_i) sum_j w |xi| e V_j,  F_i = V_i sum_j (t_ij + t_ji) M V_j,
+//   t_ij = 2 (kappa + mu/3) theta_i w |xi|/m_i + 8 mu w (e - theta_i
+//   |xi|/2)/m_i, theta_i = (2/m_i) sum_j w |xi| e V_j,  F_i = V_i sum_j (t_ij +
+//   t_ji) M V_j,
 // with kappa = E/(3(1 - 2 nu)) the 3D bulk modulus and e the linearised
 // extension, in plain loops over every node's family, and compares it with
 // hfpd's OsbForceState (which uses the equivalent b, c form).
@@ -20,15 +21,15 @@ main(int argc, char **argv)
 {
   Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
   std::ofstream                   &log = initlog();
-  PdSetup<2> setup(square_box(0.2, 0.02));
-  const auto &solid = *setup.solid;
-  const double E = 210e9, nu = 0.3;
-  hfpd::OsbForceState<2> forces(solid, E, nu);
-  const long i = setup.owned_node_at(Point<2>(0.1, 0.1));
-  const long j = setup.owned_node_at(Point<2>(0.12, 0.1));
+  PdSetup<2>                       setup(square_box(0.2, 0.02));
+  const auto                      &solid = *setup.solid;
+  const double                     E = 210e9, nu = 0.3;
+  hfpd::OsbForceState<2>           forces(solid, E, nu);
+  const long                       i = setup.owned_node_at(Point<2>(0.1, 0.1));
+  const long                       j = setup.owned_node_at(Point<2>(0.12, 0.1));
   if (i < 0 || j < 0)
     return 0; // another rank owns them (this test runs on one rank)
-  const double eta = 1e-6;
+  const double        eta = 1e-6;
   std::vector<double> u(2 * solid.n_local_nodes(), 0.), theta, f;
   u[2 * j] = eta;
   forces.dilatation(u, theta);
@@ -36,7 +37,7 @@ main(int argc, char **argv)
 
   // The hand computation.
   const double kappa = E / (3 * (1 - 2 * nu)), mu = E / (2 * (1 + nu));
-  const auto  &bonds = solid.families();
+  const auto  &bonds     = solid.families();
   const auto   extension = [&](const std::size_t a, const std::size_t b) {
     Tensor<1, 2> xi = solid.position[b] - solid.position[a];
     return (xi / xi.norm()) *
@@ -48,8 +49,8 @@ main(int argc, char **argv)
       {
         const double r = solid.bond_length(a, k);
         m[a] += bonds.weighted_volume[k] * r * r;
-        th[a] += 2 * bonds.weighted_volume[k] * r *
-                 extension(a, bonds.neighbour[k]);
+        th[a] +=
+          2 * bonds.weighted_volume[k] * r * extension(a, bonds.neighbour[k]);
       }
   for (std::size_t a = 0; a < m.size(); ++a)
     th[a] /= m[a];
@@ -69,14 +70,12 @@ main(int argc, char **argv)
     }
   hand *= solid.volume[i];
 
-  log << "one bond stretched by eta = 1e-6 m (s = 5e-5): F_i = ("
-      << f[2 * i] << ", " << f[2 * i + 1] << ") N/m, hand value ("
-      << hand[0] << ", " << (std::abs(hand[1]) < 1e-9 ? 0. : hand[1])
-      << ")" << std::endl;
+  log << "one bond stretched by eta = 1e-6 m (s = 5e-5): F_i = (" << f[2 * i]
+      << ", " << f[2 * i + 1] << ") N/m, hand value (" << hand[0] << ", "
+      << (std::abs(hand[1]) < 1e-9 ? 0. : hand[1]) << ")" << std::endl;
   log << "relative difference "
-      << (std::abs(f[2 * i] - hand[0]) / std::abs(hand[0]) < 1e-12 ?
-            "< 1e-12" :
-            "LARGE")
+      << (std::abs(f[2 * i] - hand[0]) / std::abs(hand[0]) < 1e-12 ? "< 1e-12" :
+                                                                     "LARGE")
       << "; F_i points along the bond (towards j): "
       << (f[2 * i] > 0 ? "yes" : "no") << std::endl;
 }

@@ -17,12 +17,12 @@ main(int argc, char **argv)
 {
   Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
   std::ofstream                   &log = initlog();
-  PdSetup<2> setup(square_box(0.4, 0.02) +
+  PdSetup<2>                       setup(square_box(0.4, 0.02) +
                    "subsection Cracks\n"
-                   " set Initial cracks = 0.12, 0.21 : 0.28, 0.21\nend\n");
-  const auto            &solid = *setup.solid;
-  hfpd::OsbForceState<2> forces(solid, 210e9, 0.3);
-  std::vector<double>    alpha_p(solid.n_local_nodes(), 0.);
+                                         " set Initial cracks = 0.12, 0.21 : 0.28, 0.21\nend\n");
+  const auto                      &solid = *setup.solid;
+  hfpd::OsbForceState<2>           forces(solid, 210e9, 0.3);
+  std::vector<double>              alpha_p(solid.n_local_nodes(), 0.);
   for (std::size_t k = 0; k < alpha_p.size(); ++k)
     if (std::abs(solid.position[k][1] - 0.21) < 0.011)
       alpha_p[k] = 1e7;
@@ -39,8 +39,8 @@ main(int argc, char **argv)
       else
         (f[2 * i + 1] < 0 ? down : wrong)++;
     }
-  log << "face nodes pushed away from the crack: above " << up
-      << ", below " << down << ", the wrong way " << wrong << std::endl;
+  log << "face nodes pushed away from the crack: above " << up << ", below "
+      << down << ", the wrong way " << wrong << std::endl;
 
   std::fill(alpha_p.begin(), alpha_p.end(), 1e7);
   std::fill(f.begin(), f.end(), 0.);

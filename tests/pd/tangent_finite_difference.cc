@@ -19,11 +19,11 @@ main(int argc, char **argv)
 {
   Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
   std::ofstream                   &log = initlog();
-  PdSetup<2> setup(cracked_plate());
-  const auto &solid = *setup.solid;
-  hfpd::OsbForceState<2> forces(solid, 210e9, 0.3);
-  const std::size_t      n = solid.n_local_nodes();
-  std::vector<double>    u(2 * n), theta, f0, f1;
+  PdSetup<2>                       setup(cracked_plate());
+  const auto                      &solid = *setup.solid;
+  hfpd::OsbForceState<2>           forces(solid, 210e9, 0.3);
+  const std::size_t                n = solid.n_local_nodes();
+  std::vector<double>              u(2 * n), theta, f0, f1;
   for (std::size_t k = 0; k < n; ++k)
     {
       const auto &x = solid.position[k];
@@ -82,9 +82,11 @@ main(int argc, char **argv)
     }
   log << "tangent vs finite differences (10 columns, cracked plate): "
       << "max |K - K_fd|/max |K| "
-      << (worst / K_max < 1e-6 ? "< 1e-6" : "LARGE: " + std::to_string(worst / K_max))
+      << (worst / K_max < 1e-6 ? "< 1e-6" :
+                                 "LARGE: " + std::to_string(worst / K_max))
       << std::endl
       << "symmetry: max |K_ij - K_ji^T|/max |K| "
-      << (asym / K_max < 1e-12 ? "< 1e-12" : "LARGE: " + std::to_string(asym / K_max))
+      << (asym / K_max < 1e-12 ? "< 1e-12" :
+                                 "LARGE: " + std::to_string(asym / K_max))
       << std::endl;
 }

@@ -19,20 +19,21 @@ main(int argc, char **argv)
 {
   Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
   std::ofstream                   &log = initlog();
-  PdSetup<2> setup(cracked_plate() +
+  PdSetup<2>                       setup(cracked_plate() +
                    "subsection Material\n set Young's modulus E = 1e8\n"
-                   " set Poisson's ratio nu = 0.2\nend\n"
-                   "subsection Solid boundary conditions\n"
-                   " subsection Left\n  set Type = fixed\n end\nend\n");
-  const auto                 &solid = *setup.solid;
-  hfpd::QuasiStaticSolver<2>  qs(*setup.solid, setup.prm);
-  const auto                 &forces = qs.force_state();
-  const auto                 &frozen = qs.frozen();
-  const std::size_t           n      = solid.n_local_nodes();
-  const std::size_t           n_own  = solid.n_owned_nodes();
+                                         " set Poisson's ratio nu = 0.2\nend\n"
+                                         "subsection Solid boundary conditions\n"
+                                         " subsection Left\n  set Type = fixed\n end\nend\n");
+  const auto                      &solid = *setup.solid;
+  hfpd::QuasiStaticSolver<2>       qs(*setup.solid, setup.prm);
+  const auto                      &forces = qs.force_state();
+  const auto                      &frozen = qs.frozen();
+  const std::size_t                n      = solid.n_local_nodes();
+  const std::size_t                n_own  = solid.n_owned_nodes();
   const auto &owned_nodes = solid.node_dof_handler().locally_owned_dofs();
-  const auto  first = owned_nodes.n_elements() ? owned_nodes.nth_index_in_set(0) : 0;
-  IndexSet    owned(2 * owned_nodes.size());
+  const auto  first =
+    owned_nodes.n_elements() ? owned_nodes.nth_index_in_set(0) : 0;
+  IndexSet owned(2 * owned_nodes.size());
   owned.add_range(2 * first, 2 * (first + owned_nodes.n_elements()));
 
   // v from the positions, so that every rank knows its halo's values.
@@ -57,7 +58,7 @@ main(int argc, char **argv)
   std::vector<std::int32_t> columns, slot(n, -1);
   std::vector<double>       blocks;
   double worst = 0, scale = 0, frozen_error = 0, asym = 0, K_bulk = 0,
-         B_bulk = 0;
+         B_bulk         = 0;
   unsigned int n_frozen = 0, wide = 0; // wide: rows with non-family columns
   for (std::size_t i = 0; i < n_own; ++i)
     {
@@ -87,8 +88,8 @@ main(int argc, char **argv)
         }
       // The bond part: the family only, and symmetric.
       forces.tangent_row(i, columns, blocks, slot, false);
-      wide += columns.size() > solid.families().offsets[i + 1] -
-                                  solid.families().offsets[i] + 1;
+      wide += columns.size() >
+              solid.families().offsets[i + 1] - solid.families().offsets[i] + 1;
       for (std::size_t s = 0; s < columns.size(); ++s)
         {
           const std::size_t j = columns[s];
@@ -123,7 +124,8 @@ main(int argc, char **argv)
   B_bulk       = Utilities::MPI::sum(B_bulk, MPI_COMM_WORLD);
   log << "frozen components: " << n_frozen << std::endl
       << "matrix-free K v against the assembled rows: max error / max |K v| "
-      << (worst / scale < 1e-12 ? "< 1e-12" : "LARGE: " + std::to_string(worst / scale))
+      << (worst / scale < 1e-12 ? "< 1e-12" :
+                                  "LARGE: " + std::to_string(worst / scale))
       << std::endl
       << "frozen rows give diagonal * v: "
       << (frozen_error < 1e-12 ? "yes" : "NO: " + std::to_string(frozen_error))

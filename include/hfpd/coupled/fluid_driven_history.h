@@ -39,8 +39,8 @@ namespace hfpd
     double           x0, dx;
     std::vector<Row> samples; // at the sample times
     Row              first{}, last{}, peak{}, breakdown{};
-    bool             broken   = false;
-    unsigned int     n_steps  = 0, max_iterations = 0, total_iterations = 0;
+    bool             broken  = false;
+    unsigned int     n_steps = 0, max_iterations = 0, total_iterations = 0;
     double           worst_balance = 0;
   };
 } // namespace hfpd

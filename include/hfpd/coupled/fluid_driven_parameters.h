@@ -1,4 +1,4 @@
-// hfpd: the "Fluid driven" subsection that StaggeredHydraulicFracture reads:
+// hfpd: the "Fluid driven" subsection that FlowSolidCoupling reads:
 // how the flow and the solid are coupled within a step.
 #ifndef hfpd_coupled_fluid_driven_parameters_h
 #define hfpd_coupled_fluid_driven_parameters_h

@@ -117,9 +117,9 @@ namespace hfpd
     SparseDirectMumps          direct;
     /// The solid rows are divided by this typical tangent diagonal, so that
     /// both halves of the system have entries of order one.
-    double solid_row_scale  = 1;
-    bool   biot_assembled   = false;
-    bool   jacobian_current = false;
+    double       solid_row_scale   = 1;
+    bool         biot_assembled    = false;
+    bool         jacobian_current  = false;
     unsigned int jacobian_revision = 0; // the tangent it was assembled for
   };
 } // namespace hfpd

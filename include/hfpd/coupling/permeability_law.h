@@ -1,7 +1,8 @@
 // hfpd: how a crack's aperture becomes the permeability of a fracture
 // element. A small swappable class, chosen by name in the .prm file
 // ('Fracture flow/Permeability law'); each law is one file under
-// source/coupling/laws/ that registers itself with HFPD_REGISTER_PERMEABILITY_LAW.
+// source/coupling/laws/ that registers itself with
+// HFPD_REGISTER_PERMEABILITY_LAW.
 #ifndef hfpd_permeability_law_h
 #define hfpd_permeability_law_h
 
@@ -43,14 +44,13 @@ namespace hfpd
 /// Registers the law @p Class (default-constructible) under @p name at
 /// @p position in the list of laws (inside namespace hfpd, after the class).
 #define HFPD_REGISTER_PERMEABILITY_LAW(Class, position, name, description) \
-  namespace                                                               \
-  {                                                                       \
-    const bool Class##_registered =                                       \
-      hfpd::PermeabilityLaw::registry().add(                    \
-        {position, name, description, nullptr, []() {                     \
-           return std::unique_ptr<hfpd::PermeabilityLaw>(                 \
-             std::make_unique<Class>());                                  \
-         }});                                                             \
+  namespace                                                                \
+  {                                                                        \
+    const bool Class##_registered = hfpd::PermeabilityLaw::registry().add( \
+      {position, name, description, nullptr, []() {                        \
+         return std::unique_ptr<hfpd::PermeabilityLaw>(                    \
+           std::make_unique<Class>());                                     \
+       }});                                                                \
   }
 
 #endif

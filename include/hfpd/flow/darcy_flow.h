@@ -18,8 +18,8 @@
 #include <deal.II/fe/fe_values.h>
 #include <deal.II/lac/affine_constraints.h>
 #include <deal.II/lac/full_matrix.h>
-#include <deal.II/lac/trilinos_precondition.h>
 #include <deal.II/lac/solver_control.h>
+#include <deal.II/lac/trilinos_precondition.h>
 #include <deal.II/lac/trilinos_solver.h>
 #include <deal.II/lac/trilinos_sparse_matrix.h>
 #include <deal.II/lac/trilinos_vector.h>
@@ -70,12 +70,13 @@ namespace hfpd
     /// scheme passes the lagged Q^T (u^n - u^{n-1}) (paper Eq. 3.4.5 in
     /// this sign convention); it enters the balance too.
     StepReport
-    advance(const double                           time,
-            const double                           dt,
-            const DamagePermeabilityCoupling<dim> &coupling,
-            const bool                             properties_changed,
-            const TrilinosWrappers::MPI::Vector   *skeleton_change = nullptr,
-            const TrilinosWrappers::MPI::Vector   *fixed_stress_iterate = nullptr);
+    advance(
+      const double                           time,
+      const double                           dt,
+      const DamagePermeabilityCoupling<dim> &coupling,
+      const bool                             properties_changed,
+      const TrilinosWrappers::MPI::Vector   *skeleton_change      = nullptr,
+      const TrilinosWrappers::MPI::Vector   *fixed_stress_iterate = nullptr);
 
     /// The fixed-stress split (Kim, Tchelepi and Juanes 2011): each
     /// element's storage in the matrix gets beta = alpha^2 @p compliance
@@ -98,7 +99,7 @@ namespace hfpd
     }
 
     /// The fixed-stress iteration's access to a step
-    /// (StaggeredHydraulicFracture). Between its iterations only the
+    /// (FlowSolidCoupling). Between its iterations only the
     /// right-hand side's beta M p^k and skeleton terms change, so a call
     /// of advance() per iteration redid the constraints, the assembly loop
     /// and the balance for nothing (259 of the flow's 621 s in a whole
@@ -288,12 +289,12 @@ namespace hfpd
     std::unique_ptr<TrilinosWrappers::SolverDirect>    direct;
     /// The direct solver keeps a reference to its control for every later
     /// solve, so the control lives as long as the solver.
-    SolverControl direct_control;
-    std::vector<types::global_dof_index>               crack_nodes;
-    bool                                               crack_nodes_changed = false;
-    double                                             matrix_dt    = -1;
-    double                                             matrix_scale = 1;
-    double fixed_stress_compliance = 0;
+    SolverControl                        direct_control;
+    std::vector<types::global_dof_index> crack_nodes;
+    bool                                 crack_nodes_changed     = false;
+    double                               matrix_dt               = -1;
+    double                               matrix_scale            = 1;
+    double                               fixed_stress_compliance = 0;
     /// M_beta = sum over the cells of beta M_cell, divided by matrix_scale,
     /// on a pattern without the constraints (the free rows see p^k on the
     /// constrained DoFs too), for beta M p^k by one product per iteration.
@@ -306,7 +307,7 @@ namespace hfpd
     /// right-hand side terms.
     TrilinosWrappers::MPI::Vector coupled_rhs, iterate_owned, fixed_stress_rhs;
     double                        coupled_step_end = 0; // its time + dt
-    TimerOutput                                       *timer        = nullptr;
+    TimerOutput                  *timer            = nullptr;
 
     FullMatrix<double>  mass, stiffness;    // unit-coefficient element matrices
     std::vector<double> lumped_mass;        // row sums of mass

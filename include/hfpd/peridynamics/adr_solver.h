@@ -34,7 +34,7 @@ namespace hfpd
     compute_density();
 
     QuasiStaticSolver<dim> &problem;
-    std::vector<double>     density; // dim per owned node
+    std::vector<double>     density;              // dim per owned node
     unsigned int            density_revision = 0; // tangent it is for
   };
 } // namespace hfpd

@@ -68,11 +68,11 @@ namespace hfpd
     TrilinosWrappers::SparseMatrix                     matrix;
     std::unique_ptr<TrilinosWrappers::PreconditionAMG> amg;
     unsigned int amg_revision = 0; // the tangent revision amg is built for
-    std::vector<double>                                null_space;
+    std::vector<double> null_space;
     /// Column of DoF dim k + d (k a local node) in the matrix's local
     /// column numbering, -1 where node k couples to no owned node.
-    std::vector<int>                                   local_column;
-    bool                                               has_pattern = false;
+    std::vector<int> local_column;
+    bool             has_pattern = false;
   };
 } // namespace hfpd
 

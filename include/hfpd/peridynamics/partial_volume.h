@@ -28,14 +28,16 @@ namespace hfpd
   class PartialVolume
   {
   public:
-    PartialVolume(const double dx, const double delta, const unsigned int n = 32);
+    PartialVolume(const double       dx,
+                  const double       delta,
+                  const unsigned int n = 32);
 
     double
     fraction(const Point<dim> &x_i, const Point<dim> &x_j);
 
   private:
-    double                             dx, delta;
-    unsigned int                       n;
+    double                                  dx, delta;
+    unsigned int                            n;
     std::map<std::array<long, dim>, double> cache;
   };
 } // namespace hfpd

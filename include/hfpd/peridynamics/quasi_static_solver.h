@@ -204,23 +204,23 @@ namespace hfpd
     void
     update_frozen();
 
-    PeridynamicSolid<dim>                 &solid;
-    const Parameters                      &prm;
-    OsbForceState<dim>                     forces;
-    SolidBoundaryConditions<dim>           bcs;
-    double                                 s_c;
-    std::vector<double>                    u, alpha_p, external;
-    std::vector<bool>                      is_frozen;
-    types::global_dof_index                n_frozen_nodes = 0;
-    unsigned int                           tangent_revision_count = 1;
+    PeridynamicSolid<dim>       &solid;
+    const Parameters            &prm;
+    OsbForceState<dim>           forces;
+    SolidBoundaryConditions<dim> bcs;
+    double                       s_c;
+    std::vector<double>          u, alpha_p, external;
+    std::vector<bool>            is_frozen;
+    types::global_dof_index      n_frozen_nodes         = 0;
+    unsigned int                 tangent_revision_count = 1;
     /// The internal force at the last u residual() evaluated (bitwise the
     /// same u, and no bond broken since): a coupling iteration asks for the
     /// residual at the u the previous solve ended with, under a new pore
     /// pressure, which changes only the external part.
-    mutable std::vector<double>            cached_u, cached_force;
-    mutable bool                           cache_valid = false;
-    std::unique_ptr<NewtonAmgSolver<dim>>  newton;
-    std::unique_ptr<AdrSolver<dim>>        adr;
+    mutable std::vector<double>           cached_u, cached_force;
+    mutable bool                          cache_valid = false;
+    std::unique_ptr<NewtonAmgSolver<dim>> newton;
+    std::unique_ptr<AdrSolver<dim>>       adr;
   };
 
   /// Critical stretch from the fracture energy (erratum E1: the factor pi).

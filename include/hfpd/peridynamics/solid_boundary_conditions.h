@@ -41,7 +41,9 @@ namespace hfpd
   private:
     /// Whether local node i lies on side s (within @p distance).
     bool
-    on_side(const std::size_t i, const unsigned int s, const double distance) const;
+    on_side(const std::size_t  i,
+            const unsigned int s,
+            const double       distance) const;
 
     const PeridynamicSolid<dim> &solid;
     const Scene<dim>            &scene;

@@ -31,7 +31,7 @@ namespace hfpd
 
     /// What the kind needs of the scene beyond Scene's own checks; throws
     /// InputError (before anything is written). First the checks that
-    /// follow from needs_solid() and uses_fe_pore_force(), then the kind's
+    /// follow from needs_solid() and accepts_fe_pore_force(), then the kind's
     /// own check_scene().
     void
     check(const Scene<dim> &scene, const Parameters &prm) const;
@@ -50,13 +50,6 @@ namespace hfpd
     virtual bool
     needs_solid() const = 0;
 
-  protected:
-    /// The kind's own requirements of the scene (InputError).
-    virtual void
-    check_scene(const Scene<dim> &) const
-    {}
-
-  public:
     /// Builds the kind's own solvers once the driver's fields are set up.
     /// The fields outlive the kind's use of them.
     virtual void
@@ -113,10 +106,7 @@ namespace hfpd
     /// relative fluid-balance error; @p sample_time, whether this is one of
     /// 'Output/Sample times'.
     virtual void
-    after_step(const double,
-               const StepResult<dim> &,
-               const double,
-               const bool)
+    after_step(const double, const StepResult<dim> &, const double, const bool)
     {}
 
     /// The progress line of an output step.
@@ -136,6 +126,12 @@ namespace hfpd
     /// The kinds by name ('Scene/Kind').
     static Registry &
     registry();
+
+  protected:
+    /// The kind's own requirements of the scene (InputError).
+    virtual void
+    check_scene(const Scene<dim> &) const
+    {}
   };
 } // namespace hfpd
 
@@ -147,10 +143,9 @@ namespace hfpd
   namespace                                                                   \
   {                                                                           \
     template <int dim>                                                        \
-    bool                                                                      \
-    register_##Class()                                                        \
+    bool register_##Class()                                                   \
     {                                                                         \
-      return hfpd::SceneKind<dim>::registry().add(                  \
+      return hfpd::SceneKind<dim>::registry().add(                            \
         {position,                                                            \
          name,                                                                \
          description,                                                         \

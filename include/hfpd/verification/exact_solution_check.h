@@ -63,23 +63,23 @@ namespace hfpd
 } // namespace hfpd
 
 /// Registers the check template @p Class (constructed from the Scene and
-/// the Parameters; the macro stands inside namespace hfpd, after the class) under @p name at @p position in 'Verification/Exact
-/// solution''s list, in 2D and 3D.
+/// the Parameters; the macro stands inside namespace hfpd, after the class)
+/// under @p name at @p position in 'Verification/Exact solution''s list, in 2D
+/// and 3D.
 #define HFPD_REGISTER_EXACT_SOLUTION_CHECK(Class, position, name, description) \
   namespace                                                                    \
   {                                                                            \
     template <int dim>                                                         \
-    bool                                                                       \
-    register_##Class()                                                         \
+    bool register_##Class()                                                    \
     {                                                                          \
-      return hfpd::ExactSolutionCheck<dim>::registry().add(          \
+      return hfpd::ExactSolutionCheck<dim>::registry().add(                    \
         {position,                                                             \
          name,                                                                 \
          description,                                                          \
          nullptr,                                                              \
          [](const hfpd::Scene<dim> &scene, const hfpd::Parameters &prm) {      \
            return std::unique_ptr<hfpd::ExactSolutionCheck<dim>>(              \
-             std::make_unique<Class<dim>>(scene, prm));                  \
+             std::make_unique<Class<dim>>(scene, prm));                        \
          }});                                                                  \
     }                                                                          \
     const bool Class##_registered_2d = register_##Class<2>();                  \

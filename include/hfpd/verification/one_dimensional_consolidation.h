@@ -11,18 +11,16 @@
 #ifndef hfpd_one_dimensional_consolidation_h
 #define hfpd_one_dimensional_consolidation_h
 
-#include <hfpd/point_evaluator.h>
-#include <hfpd/verification/exact_solution_check.h>
-
-#include <memory>
-
 #include <deal.II/base/conditional_ostream.h>
 #include <deal.II/base/point.h>
 
 #include <hfpd/output/csv_file.h>
 #include <hfpd/parameters.h>
+#include <hfpd/point_evaluator.h>
 #include <hfpd/scene.h>
+#include <hfpd/verification/exact_solution_check.h>
 
+#include <memory>
 #include <vector>
 
 namespace hfpd
@@ -85,10 +83,46 @@ namespace hfpd
     void
     print_summary(ConditionalOStream &out) const override;
 
-    /// The constants of the exact solution.
-    double a, b, v, c, L;
+    /// a = 1/(lambda + 2 mu), the drained constrained compressibility
+    /// [1/Pa].
+    double
+    constrained_compressibility() const
+    {
+      return a;
+    }
+
+    /// L, the column's length [m].
+    double
+    column_length() const
+    {
+      return L;
+    }
+
+    /// b = a/(1 + a alpha^2/S), the undrained constrained compressibility.
+    double
+    undrained_compressibility() const
+    {
+      return b;
+    }
+
+    /// v = (a - b)/(a alpha): p(x, 0+) = v P0.
+    double
+    undrained_pressure_ratio() const
+    {
+      return v;
+    }
+
+    /// c = k/((a alpha^2 + S) mu_w), the consolidation coefficient [m^2/s].
+    double
+    consolidation_coefficient() const
+    {
+      return c;
+    }
 
   private:
+    /// The constants of Eqs. 4.1-4.2, named as there (see the top).
+    double a, b, v, c, L;
+
     /// sum_m term(m, M) exp(-M^2 c t/L^2), M = (2m+1) pi/2.
     template <typename Term>
     double
@@ -101,15 +135,16 @@ namespace hfpd
         const double      computed,
         const double      reference) const;
 
-    const Parameters       &prm;
-    const SceneFields<dim> *fields = nullptr;
-    std::unique_ptr<PointEvaluator<dim>> pressure_evaluator, displacement_evaluator;
+    const Parameters                    &prm;
+    const SceneFields<dim>              *fields = nullptr;
+    std::unique_ptr<PointEvaluator<dim>> pressure_evaluator,
+      displacement_evaluator;
     double                  x0, P0;
     std::vector<Point<dim>> p_points, u_points;
     struct Check
     {
       double time;
-      double max_pressure_error;  // max |p/P0 - exact| at the p points
+      double max_pressure_error; // max |p/P0 - exact| at the p points
       double settlement, settlement_reference;
     };
     std::vector<Check> checks;

@@ -4,14 +4,13 @@
 #ifndef hfpd_sneddon_opening_h
 #define hfpd_sneddon_opening_h
 
-#include <hfpd/verification/exact_solution_check.h>
-
 #include <deal.II/base/conditional_ostream.h>
 
 #include <hfpd/line_segment.h>
 #include <hfpd/output/csv_file.h>
 #include <hfpd/parameters.h>
 #include <hfpd/peridynamics/peridynamic_solid.h>
+#include <hfpd/verification/exact_solution_check.h>
 
 #include <vector>
 
@@ -111,22 +110,22 @@ namespace hfpd
 
     struct Check
     {
-      double time, pressure;
-      double max_relative_error; // max over |x| <= 0.8 l_c of |u/u_S - 1|
-      double centre_opening, centre_reference;
+      double     time, pressure;
+      double     max_relative_error; // max over |x| <= 0.8 l_c of |u/u_S - 1|
+      double     centre_opening, centre_reference;
       double     s_c, largest_stretch, first_break_estimate;
       Point<dim> largest_stretch_from, largest_stretch_to;
     };
-    const Scene<dim>       &scene;
-    const SceneFields<dim> *fields = nullptr;
+    const Scene<dim>         &scene;
+    const SceneFields<dim>   *fields = nullptr;
     std::pair<double, double> notch; // x extent at the start
-    const Parameters   &prm;
-    LineSegment         crack;
-    double              l_c, x_c, y_c, y_above, y_below;
-    bool                remote;    // the load is a remote stress
-    std::string         load_name; // "p" (crack pressure) or "sigma" (remote)
-    std::vector<Check>  checks;
-    double              initiation_time = -1, initiation_pressure = 0,
+    const Parameters         &prm;
+    LineSegment               crack;
+    double                    l_c, x_c, y_c, y_above, y_below;
+    bool                      remote; // the load is a remote stress
+    std::string        load_name; // "p" (crack pressure) or "sigma" (remote)
+    std::vector<Check> checks;
+    double             initiation_time = -1, initiation_pressure = 0,
            initiation_resolution = 0;
     double propagation_time = -1, propagation_pressure = 0;
     double tip_min = 0, tip_max = 0;

@@ -1,4 +1,4 @@
-#include <hfpd/coupled/staggered_hydraulic_fracture.h>
+#include <hfpd/coupled/flow_solid_coupling.h>
 #include <hfpd/errors.h>
 #include <hfpd/timer_section.h>
 
@@ -8,10 +8,9 @@
 namespace hfpd
 {
   template <int dim>
-  StaggeredHydraulicFracture<dim>::StaggeredHydraulicFracture(
-    DarcyFlow<dim>         &flow,
-    QuasiStaticSolver<dim> &solid,
-    const Parameters       &prm)
+  FlowSolidCoupling<dim>::FlowSolidCoupling(DarcyFlow<dim>         &flow,
+                                            QuasiStaticSolver<dim> &solid,
+                                            const Parameters       &prm)
     : flow(flow)
     , solid(solid)
     , prm(prm)
@@ -25,7 +24,7 @@ namespace hfpd
 
   template <int dim>
   double
-  StaggeredHydraulicFracture<dim>::drained_compliance(const Parameters &prm)
+  FlowSolidCoupling<dim>::drained_compliance(const Parameters &prm)
   {
     const double E      = prm.material.youngs_modulus,
                  nu     = prm.material.poissons_ratio;
@@ -36,11 +35,11 @@ namespace hfpd
 
   template <int dim>
   void
-  StaggeredHydraulicFracture<dim>::solve_solid(const double       time,
-                                               const unsigned int step,
-                                               Report            &report,
-                                               const double       reduction,
-                                               const bool         breaking)
+  FlowSolidCoupling<dim>::solve_solid(const double       time,
+                                      const unsigned int step,
+                                      Report            &report,
+                                      const double       reduction,
+                                      const bool         breaking)
   {
     solid.set_pore_pressure(flow.pressure(), prm.material.biot_coefficient);
     const auto r = breaking ?
@@ -57,8 +56,8 @@ namespace hfpd
   }
 
   template <int dim>
-  typename StaggeredHydraulicFracture<dim>::Report
-  StaggeredHydraulicFracture<dim>::advance(
+  typename FlowSolidCoupling<dim>::Report
+  FlowSolidCoupling<dim>::advance(
     const double                           time,
     const double                           dt,
     const DamagePermeabilityCoupling<dim> &coupling,
@@ -230,7 +229,7 @@ namespace hfpd
   // 2 p^n - p^{n-1}, on the owned entries, with the ghosts imported.
   template <int dim>
   TrilinosWrappers::MPI::Vector
-  StaggeredHydraulicFracture<dim>::extrapolated_pressure(
+  FlowSolidCoupling<dim>::extrapolated_pressure(
     const TrilinosWrappers::MPI::Vector &p_n) const
   {
     const IndexSet &owned = flow.dof_handler().locally_owned_dofs();
@@ -248,7 +247,7 @@ namespace hfpd
   // anyway).
   template <int dim>
   void
-  StaggeredHydraulicFracture<dim>::extrapolate_displacement(
+  FlowSolidCoupling<dim>::extrapolate_displacement(
     const std::vector<double> &u_n)
   {
     std::vector<double> &u      = solid.displacement();
@@ -260,6 +259,6 @@ namespace hfpd
     solid.set_owned(u);
   }
 
-  template class StaggeredHydraulicFracture<2>;
-  template class StaggeredHydraulicFracture<3>;
+  template class FlowSolidCoupling<2>;
+  template class FlowSolidCoupling<3>;
 } // namespace hfpd

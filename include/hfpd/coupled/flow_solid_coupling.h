@@ -1,5 +1,7 @@
-// hfpd: one step of the staggered scheme for fluid-driven fracture (paper
-// Sect. 3.4.3 and its flow chart, Fig. 3):
+// hfpd: one coupled step of the flow and the solid for fluid-driven fracture
+// ('Fluid driven/Coupling scheme': the paper's staggered step, a stabilised
+// single pass, or the fixed-stress iteration). The paper's staggered step
+// (Sect. 3.4.3 and its flow chart, Fig. 3) is:
 //
 //   1. the pressure, implicitly, with the skeleton's volume change of the
 //      previous step on the right-hand side (Eq. 3.4.5 in hfpd's sign
@@ -21,15 +23,16 @@
 // beta (dp^{n+1} - dp^n) to the flow row: an error then decays by
 // (beta - b)/(S + beta) per step, b in [alpha^2/(lambda + 2 mu), beta]
 // the skeleton's true response, and the beta terms telescope, so the
-// fluid balance stays exact over the run up to beta dp^N. K_dr is the drained bulk modulus of plane strain (lambda + mu),
-// or of 3D (lambda + 2 mu/3). doc/theory.md section 8.
+// fluid balance stays exact over the run up to beta dp^N. K_dr is the
+// drained bulk modulus of plane strain (lambda + mu), or of 3D
+// (lambda + 2 mu/3). doc/theory.md section 8.
 //
 // Step 3 of the chart (damage, zones, aperture and permeability for the
 // next step) belongs to the scene driver, which owns those fields. Q is
 // reassembled whenever the element properties changed (alpha is zero in
 // the fracture zone, paper after Eq. 3.1.9).
-#ifndef hfpd_staggered_hydraulic_fracture_h
-#define hfpd_staggered_hydraulic_fracture_h
+#ifndef hfpd_flow_solid_coupling_h
+#define hfpd_flow_solid_coupling_h
 
 #include <deal.II/lac/trilinos_vector.h>
 
@@ -44,12 +47,12 @@ namespace hfpd
   using namespace dealii;
 
   template <int dim>
-  class StaggeredHydraulicFracture
+  class FlowSolidCoupling
   {
   public:
-    StaggeredHydraulicFracture(DarcyFlow<dim>         &flow,
-                               QuasiStaticSolver<dim> &solid,
-                               const Parameters       &prm);
+    FlowSolidCoupling(DarcyFlow<dim>         &flow,
+                      QuasiStaticSolver<dim> &solid,
+                      const Parameters       &prm);
 
     struct Report
     {
@@ -93,12 +96,12 @@ namespace hfpd
     void
     extrapolate_displacement(const std::vector<double> &u_n);
 
-    DarcyFlow<dim>             &flow;
-    QuasiStaticSolver<dim>     &solid;
-    const Parameters           &prm;
-    BiotCouplingMatrix<dim>     biot;
-    bool                        biot_assembled = false;
-    std::vector<double>         u_previous; // u^{n-1}, dim per local node
+    DarcyFlow<dim>               &flow;
+    QuasiStaticSolver<dim>       &solid;
+    const Parameters             &prm;
+    BiotCouplingMatrix<dim>       biot;
+    bool                          biot_assembled = false;
+    std::vector<double>           u_previous; // u^{n-1}, dim per local node
     TrilinosWrappers::MPI::Vector p_previous; // p^{n-1} (ghosted)
     TrilinosWrappers::MPI::Vector du, volume;
     bool broke_last_step = false; // no extrapolation across a jump
