@@ -3,6 +3,7 @@
 
 #include <hfpd/input_check.h>
 #include <hfpd/parameters.h>
+#include <hfpd/plugin_registry.h>
 
 #include <boost/property_tree/json_parser.hpp>
 #include <boost/property_tree/ptree.hpp>
@@ -34,6 +35,9 @@ namespace hfpd
     linear_solver.add_parameters(prm);
     output.add_parameters(prm);
     verification.add_parameters(prm);
+    // The subsections of scene kinds, checks and laws that declare their
+    // own (none of hfpd's; a program's, as in examples/step-5).
+    declare_registered_parameters(prm);
   }
 
   namespace

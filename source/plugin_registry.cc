@@ -34,6 +34,31 @@ namespace hfpd
     list.insert(at, {position, name});
   }
 
+  namespace
+  {
+    std::vector<void (*)(dealii::ParameterHandler &)> &
+    declarations()
+    {
+      static std::vector<void (*)(dealii::ParameterHandler &)> all;
+      return all;
+    }
+  } // namespace
+
+  void
+  register_parameter_declaration(void (*declare)(dealii::ParameterHandler &))
+  {
+    auto &all = declarations();
+    if (std::find(all.begin(), all.end(), declare) == all.end())
+      all.push_back(declare);
+  }
+
+  void
+  declare_registered_parameters(dealii::ParameterHandler &prm)
+  {
+    for (const auto declare : declarations())
+      declare(prm);
+  }
+
   std::string
   registered_selection(const std::string &category)
   {

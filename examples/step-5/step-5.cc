@@ -20,7 +20,8 @@
 //
 // The scene is the paper's Ex. 2 at a small size: a crack through a nearly
 // impermeable rock, pressure P0 suddenly at its left end. The new kind
-// follows the diffusion front, the point where p = P0/2, and compares it
+// follows the diffusion front, the point where p = P0/2 (the level is an
+// entry of the kind's own subsection 'Diffusion front'), and compares it
 // with the front of the exact solution (Eq. 4.3), which moves like
 // sqrt(D t).
 
@@ -84,6 +85,28 @@ namespace hfpd
   // time grid, the fluid balance, the probes, VTU files, the exact-solution
   // check and the error handling, is the driver's and the same for every
   // kind.
+  // @sect4{The kind's own parameters}
+  //
+  // A kind may bring a .prm subsection of its own. Its registration names a
+  // function that declares it; hfpd calls that function after declaring its
+  // own subsections, so the entries are checked like every other (an
+  // unknown name or a value out of range stops the run before anything is
+  // written). add_parameter() binds each entry to a variable that outlives
+  // the run, here one of this file, which the kind reads once the file has
+  // been parsed.
+  double front_level = 0.5; // p/P0 that marks the front
+
+  void
+  declare_diffusion_front_parameters(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Diffusion front");
+    prm.add_parameter("Front level",
+                      front_level,
+                      "The pressure p/P0 that marks the diffusion front.",
+                      Patterns::Double(0.01, 0.99));
+    prm.leave_subsection();
+  }
+
   template <int dim>
   class DiffusionFront : public SceneKind<dim>
   {
@@ -159,10 +182,10 @@ namespace hfpd
       return false;
     }
 
-    // The front: where p/P0 first falls below 1/2 along the crack, between
-    // two points by linear interpolation; 1 once the whole crack is above.
-    // The exact front solves P(x, T_d)/P0 = 1/2 by bisection (P falls with
-    // x).
+    // The front: where p/P0 first falls below the front level along the
+    // crack, between two points by linear interpolation; 1 once the whole
+    // crack is above. The exact front solves P(x, T_d)/P0 = level by
+    // bisection (P falls with x).
     std::vector<std::pair<std::string, double>>
     step_columns(const double time) override
     {
@@ -170,20 +193,22 @@ namespace hfpd
       const double P0 = prm.verification.reference_pressure;
       front           = 1;
       for (unsigned int k = 1; k < p.size(); ++k)
-        if (p[k] / P0 < 0.5)
+        if (p[k] / P0 < front_level)
           {
-            const double r = (p[k - 1] / P0 - 0.5) / ((p[k - 1] - p[k]) / P0);
-            front          = (k - 1 + r) / (p.size() - 1.);
+            const double r =
+              (p[k - 1] / P0 - front_level) / ((p[k - 1] - p[k]) / P0);
+            front = (k - 1 + r) / (p.size() - 1.);
             break;
           }
       const double T_d = diffusivity * time / (length * length);
       double       lo = 0, hi = 1;
-      if (SingleCrackDiffusion::pressure_ratio(1, T_d) >= 0.5)
+      if (SingleCrackDiffusion::pressure_ratio(1, T_d) >= front_level)
         lo = hi = 1;
       for (int i = 0; i < 60 && hi > lo; ++i)
         {
           const double mid = 0.5 * (lo + hi);
-          (SingleCrackDiffusion::pressure_ratio(mid, T_d) > 0.5 ? lo : hi) =
+          (SingleCrackDiffusion::pressure_ratio(mid, T_d) > front_level ? lo :
+                                                                          hi) =
             mid;
         }
       exact_front = 0.5 * (lo + hi);
@@ -206,9 +231,9 @@ namespace hfpd
     void
     print_summary(ConditionalOStream &out) const override
     {
-      out << "Diffusion front (p = P0/2): x/L = " << std::fixed
-          << std::setprecision(3) << front << " at the end, exact "
-          << exact_front
+      out << "Diffusion front (p/P0 = " << std::fixed << std::setprecision(2)
+          << front_level << "): x/L = " << std::setprecision(3) << front
+          << " at the end, exact " << exact_front
           << "; worst |x - x_exact|/L over the steps = " << std::setprecision(4)
           << worst_error << std::endl;
       out.get_stream().unsetf(std::ios_base::floatfield);
@@ -223,14 +248,15 @@ namespace hfpd
   };
 
   // Registered for 2D and 3D under the name of 'Scene/Kind'; position 4
-  // comes after the library's four kinds. The last argument could name a
-  // function that declares a .prm subsection of the kind's own.
+  // comes after the library's four kinds. The last argument is the
+  // function that declares the kind's own subsection.
   HFPD_REGISTER_SCENE_KIND(
     DiffusionFront,
     4,
     "diffusion front",
-    "flow only, following the front p = P0/2 along the first initial crack.",
-    nullptr)
+    "flow only, following the front p/P0 = level along the first initial "
+    "crack.",
+    declare_diffusion_front_parameters)
 } // namespace hfpd
 
 // @sect3{The main function}
@@ -281,7 +307,7 @@ main(int argc, char **argv)
 //       T_d = 0.200: max |P - P_exact|/P0 = 0.0080
 //       T_d = 0.300: max |P - P_exact|/P0 = 0.0062
 //       worst = 0.0105 (target <= 0.0600): met
-//     Diffusion front (p = P0/2): x/L = 0.621 at the end, exact 0.615; worst |x - x_exact|/L over the steps = 0.0147
+//     Diffusion front (p/P0 = 0.50): x/L = 0.621 at the end, exact 0.615; worst |x - x_exact|/L over the steps = 0.0147
 // clang-format on
 //
 // The exact-solution check is the library's, computed with the new law:

@@ -38,6 +38,16 @@ namespace hfpd
                 const unsigned int position,
                 const std::string &name);
 
+  /// Adds @p declare, a function that declares a variant's own .prm
+  /// subsection (once, whatever the dimensions it is registered for).
+  void
+  register_parameter_declaration(void (*declare)(dealii::ParameterHandler &));
+
+  /// Declares every registered variant's own subsection, in the order of
+  /// registration (Parameters::add_parameters, after hfpd's own).
+  void
+  declare_registered_parameters(dealii::ParameterHandler &prm);
+
   /// Variants of @p Interface, created from the arguments @p Args.
   template <typename Interface, typename... Args>
   class PluginRegistry
@@ -59,7 +69,9 @@ namespace hfpd
       unsigned int position;
       std::string  name;
       std::string  description;
-      /// Declares the variant's own .prm subsection, or null.
+      /// Declares the variant's own .prm subsection, or null. It binds the
+      /// entries to storage of the variant's file (add_parameter), which
+      /// the variant reads once the file has been parsed.
       void (*declare_parameters)(dealii::ParameterHandler &);
       Factory factory;
     };
@@ -70,6 +82,8 @@ namespace hfpd
     add(Entry entry)
     {
       register_name(category, entry.position, entry.name);
+      if (entry.declare_parameters)
+        register_parameter_declaration(entry.declare_parameters);
       const auto at =
         std::find_if(entries.begin(), entries.end(), [&](const Entry &e) {
           return e.position > entry.position;
@@ -102,26 +116,6 @@ namespace hfpd
     contains(const std::string &name) const
     {
       return find(name) != nullptr;
-    }
-
-    /// Each variant's description, "'name': description", one after the
-    /// other, for the documentation of the entry that chooses one.
-    std::string
-    descriptions() const
-    {
-      std::string s;
-      for (const auto &e : entries)
-        s += (s.empty() ? "'" : " '") + e.name + "': " + e.description;
-      return s;
-    }
-
-    /// Every variant's own subsection, in the registry's order.
-    void
-    declare_parameters(dealii::ParameterHandler &prm) const
-    {
-      for (const auto &e : entries)
-        if (e.declare_parameters)
-          e.declare_parameters(prm);
     }
 
     /// The variant @p name; InputError naming the category and the allowed
