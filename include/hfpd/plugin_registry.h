@@ -92,16 +92,6 @@ namespace hfpd
       return true;
     }
 
-    /// "a|b|c", for Patterns::Selection.
-    std::string
-    selection() const
-    {
-      std::string s;
-      for (const auto &e : entries)
-        s += (s.empty() ? "" : "|") + e.name;
-      return s;
-    }
-
     /// "'a', 'b', 'c'", for error messages.
     std::string
     allowed() const
@@ -110,12 +100,6 @@ namespace hfpd
       for (const auto &e : entries)
         s += (s.empty() ? "'" : ", '") + e.name + "'";
       return s;
-    }
-
-    bool
-    contains(const std::string &name) const
-    {
-      return find(name) != nullptr;
     }
 
     /// The variant @p name; InputError naming the category and the allowed

@@ -29,7 +29,9 @@ namespace hfpd
     prm.add_parameter("Output interval",
                       interval,
                       "Write VTU files and a progress line every this many "
-                      "steps (and at the last step).",
+                      "steps, at the 'Sample times' and at the last step "
+                      "('pressure driven': also at every step that breaks "
+                      "bonds).",
                       Integer(1));
     prm.add_parameter("Timing",
                       timing,
