@@ -40,7 +40,7 @@ LABELS = {
     'scene_kinds': 'scene_kinds\\nflow only, consolidation,\\npressure driven, fluid driven',
     'verification': 'verification\\nexact-solution checks',
     'output': 'output\\nRunOutput, CsvFile',
-    'coupled': 'coupled\\nMonolithicConsolidation,\\nFlowSolidCoupling',
+    'coupled': 'coupled\\nMonolithicCoupledStep,\\nFlowSolidCoupling',
     'coupling': 'coupling\\ndamage -> zones -> k, s, alpha;\\naperture, permeability laws',
     'flow': 'flow\\nDarcyFlow, BiotCouplingMatrix',
     'peridynamics': 'peridynamics\\nPeridynamicSolid, OSB forces,\\nQuasiStaticSolver',

@@ -30,7 +30,7 @@
 //     [ Q^T    S + theta dt H ] [dp] = [ r_p ],
 //
 // K the linearised OSB tangent of the PD solid, factorised by MUMPS.
-// MonolithicConsolidation assembles and solves it; this step shows how the
+// MonolithicCoupledStep assembles and solves it; this step shows how the
 // pieces it needs are made, and drives it.
 //
 // @sect3{Include files}
@@ -38,7 +38,7 @@
 #include <deal.II/base/mpi.h>
 #include <deal.II/distributed/tria.h>
 
-#include <hfpd/coupled/monolithic_consolidation.h>
+#include <hfpd/coupled/monolithic_coupled_step.h>
 #include <hfpd/coupling/damage_permeability_coupling.h>
 #include <hfpd/flow/darcy_flow.h>
 #include <hfpd/parameters.h>
@@ -79,17 +79,17 @@ namespace Step3
     double
     compare_with_exact(const double time) const;
 
-    const Parameters                             &prm;
-    MPI_Comm                                      comm;
-    ConditionalOStream                            pcout;
-    Scene<dim>                                    scene;
-    parallel::distributed::Triangulation<dim>     tria;
-    DarcyFlow<dim>                                flow;
-    PeridynamicSolid<dim>                         solid;
-    DamagePermeabilityCoupling<dim>               coupling;
-    std::unique_ptr<QuasiStaticSolver<dim>>       quasi_static;
-    std::unique_ptr<MonolithicConsolidation<dim>> consolidation;
-    OneDimensionalConsolidation<dim>              exact;
+    const Parameters                           &prm;
+    MPI_Comm                                    comm;
+    ConditionalOStream                          pcout;
+    Scene<dim>                                  scene;
+    parallel::distributed::Triangulation<dim>   tria;
+    DarcyFlow<dim>                              flow;
+    PeridynamicSolid<dim>                       solid;
+    DamagePermeabilityCoupling<dim>             coupling;
+    std::unique_ptr<QuasiStaticSolver<dim>>     quasi_static;
+    std::unique_ptr<MonolithicCoupledStep<dim>> consolidation;
+    OneDimensionalConsolidation<dim>            exact;
   };
 
   template <int dim>
@@ -115,7 +115,7 @@ namespace Step3
   //
   // The solid is set up with mechanics (see step-2), and the
   // QuasiStaticSolver reads the traction on the top and the rollers and
-  // the fixed bottom from the scene. MonolithicConsolidation borrows the
+  // the fixed bottom from the scene. MonolithicCoupledStep borrows the
   // flow and the solid: it asks DarcyFlow for S + theta dt H and its
   // right-hand side, the solid for its residual and tangent, and assembles
   // Q itself.
@@ -129,7 +129,7 @@ namespace Step3
     coupling.update(flow.dof_handler(), nullptr);
     quasi_static = std::make_unique<QuasiStaticSolver<dim>>(solid, prm);
     consolidation =
-      std::make_unique<MonolithicConsolidation<dim>>(flow, *quasi_static, prm);
+      std::make_unique<MonolithicCoupledStep<dim>>(flow, *quasi_static, prm);
     pcout << "Column L = " << exact.column_length() << " m, "
           << flow.dof_handler().n_dofs() << " nodes, " << solid.n_global_bonds()
           << " bonds; v = " << std::setprecision(5)

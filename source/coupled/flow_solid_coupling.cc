@@ -17,13 +17,27 @@ namespace hfpd
     , prm(prm)
     , fixed_stress(flow,
                    prm.fluid_driven.coupling_scheme ==
-                       CouplingScheme::staggered ?
+                         CouplingScheme::staggered ||
+                       prm.fluid_driven.coupling_scheme ==
+                         CouplingScheme::monolithic ?
                      0. :
                      drained_compliance(prm))
     , biot(flow.dof_handler())
     // The skeleton starts at rest: u^0 = u^{-1}.
     , u_previous(solid.displacement())
-  {}
+  {
+    // The fluid-driven default of 'Flow/Pressure stabilisation =
+    // automatic' is none, as for the other schemes: its term's volume
+    // would enter the crack's volume balance.
+    if (prm.fluid_driven.coupling_scheme == CouplingScheme::monolithic)
+      monolithic = std::make_unique<MonolithicCoupledStep<dim>>(
+        flow,
+        solid,
+        prm,
+        typename MonolithicCoupledStep<dim>::Options{true,
+                                                     false,
+                                                     "fluid driven"});
+  }
 
   template <int dim>
   double
@@ -42,7 +56,8 @@ namespace hfpd
   {
     solid.set_pore_pressure(flow.pressure(),
                             QuasiStaticSolver<dim>::BiotCoefficients::rock(
-                              prm.material.biot_coefficient));
+                              prm.material.biot_coefficient,
+                              prm.solid.broken_bond_pressure));
     const auto r = breaking ?
                      solid.solve(step, time) :
                      solid.solve_without_breaking(step, time, reduction);
@@ -65,6 +80,22 @@ namespace hfpd
     const bool                             properties_changed,
     const unsigned int                     step)
   {
+    if (monolithic)
+      {
+        const auto step_report =
+          monolithic->advance(time, dt, coupling, properties_changed, step);
+        Report report;
+        report.flow                 = step_report.flow;
+        report.solid.solves         = step_report.cascade_rounds + 1;
+        report.solid.iterations     = step_report.iterations;
+        report.solid.bonds_broken   = step_report.bonds_broken;
+        report.solid.frozen_nodes   = solid.n_frozen();
+        report.solid.cascade_capped = step_report.cascade_capped;
+        report.solid.residual       = step_report.residual_u;
+        report.coupling_iterations  = step_report.iterations;
+        report.factorisations       = step_report.factorisations;
+        return report;
+      }
     const MPI_Comm comm = solid.peridynamic_solid().communicator();
     if (!biot_assembled || properties_changed)
       {

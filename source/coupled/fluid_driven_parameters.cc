@@ -25,11 +25,18 @@ namespace hfpd
       "iterated within the step with the fixed-stress storage "
       "alpha^2/K_dr added to the flow matrix, until the pressure stops "
       "changing; it converges to the implicit coupled step for any "
-      "coupling strength.",
+      "coupling strength in a continuous rock, but not where a crack's "
+      "opening takes up more volume than the rock's 1/K_dr (a tight rock: "
+      "doc/theory.md section 8). 'monolithic': the u-p system of the step "
+      "solved as one (MUMPS LU, factors reused while they contract), bonds "
+      "broken on its converged states; converges in any rock, at the cost "
+      "of a sparse direct factorisation when dt or, with slow contraction, "
+      "the permeability or the bonds change.",
       SelectionNames<CouplingScheme>{
         {CouplingScheme::staggered, "staggered"},
         {CouplingScheme::stabilised_staggered, "stabilised staggered"},
-        {CouplingScheme::fixed_stress, "fixed stress"}});
+        {CouplingScheme::fixed_stress, "fixed stress"},
+        {CouplingScheme::monolithic, "monolithic"}});
     prm.add_parameter("Coupling tolerance",
                       tolerance,
                       "'fixed stress': stop when max |p^{k+1} - p^k| <= "

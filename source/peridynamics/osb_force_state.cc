@@ -166,10 +166,13 @@ namespace hfpd
               {
                 const std::size_t j = bonds.neighbour[k];
                 // A broken bond runs through the crack: the fluid there
-                // pushes on both of its ends with the crack pressure, the
-                // larger of the two nodal values.
-                const double crack =
-                  bonds.broken[k] ? biot.broken * std::max(p[i], p[j]) : 0.;
+                // pushes on both of its ends with the crack pressure.
+                double crack = 0;
+                if (bonds.broken[k])
+                  {
+                    const double share = crack_share(i, j, p, biot);
+                    crack = biot.broken * (share * p[i] + (1 - share) * p[j]);
+                  }
                 const double p_i = bonds.broken[k] ? crack : biot.intact * p[i];
                 const double p_j = bonds.broken[k] ? crack : biot.intact * p[j];
                 const double s =
@@ -186,7 +189,7 @@ namespace hfpd
 
   // The same sum as add_pore_pressure_force(), differentiated: bond k of i
   // adds -d V_i alpha w V_k xi/m_i to column i and -d V_i alpha w V_k xi/m_j
-  // to column j (both to the larger end when the bond is broken).
+  // to column j (both to the crack's, crack_share(), when it is broken).
   template <int dim>
   void
   OsbForceState<dim>::pore_pressure_row(const std::size_t          i,
@@ -211,9 +214,10 @@ namespace hfpd
         double on_i = biot.intact * w_V / m[i], on_j = biot.intact * w_V / m[j];
         if (bonds.broken[k])
           {
-            const double both = biot.broken * (w_V / m[i] + w_V / m[j]);
-            on_i              = p[i] >= p[j] ? both : 0.;
-            on_j              = p[i] >= p[j] ? 0. : both;
+            const double both  = biot.broken * (w_V / m[i] + w_V / m[j]);
+            const double share = crack_share(i, j, p, biot);
+            on_i               = share * both;
+            on_j               = (1 - share) * both;
           }
         for (unsigned int e = 0; e < dim; ++e)
           {

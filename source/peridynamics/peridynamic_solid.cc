@@ -273,7 +273,7 @@ namespace hfpd
   PeridynamicSolid<dim>::update_damage()
   {
     const std::size_t n_owned = n_owned_nodes();
-    damage.resize(n_owned);
+    damage.resize(position.size());
     parallel::apply_to_subranges(
       0,
       n_owned,
@@ -290,6 +290,8 @@ namespace hfpd
           }
       },
       1000);
+    // The pore force's crack pressure compares the damage of bonds' ends.
+    exchange.update(damage, 1);
     // The particles carry their damage for Particles::DataOut.
     std::size_t i = 0;
     for (auto &particle : particle_handler)
@@ -391,7 +393,7 @@ namespace hfpd
   PeridynamicSolid<dim>::copy_damage_to(
     TrilinosWrappers::MPI::Vector &node_field) const
   {
-    for (std::size_t i = 0; i < damage.size(); ++i)
+    for (std::size_t i = 0; i < n_owned_nodes(); ++i)
       node_field[global_index[i]] = damage[i];
   }
 

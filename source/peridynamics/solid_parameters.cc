@@ -103,6 +103,24 @@ namespace hfpd
       SelectionNames<PorePressureForce>{
         {PorePressureForce::peridynamic, "peridynamic"},
         {PorePressureForce::finite_element, "finite element"}});
+    add_selection(
+      prm,
+      "Broken bond pressure",
+      broken_bond_pressure,
+      "The crack pressure that the peridynamic pore force puts on both "
+      "ends of a broken bond, a bond that runs through the crack. 'larger "
+      "end': the larger of the two nodal pressures, which is the crack's "
+      "where the crack holds the highest pressure (injection); it makes "
+      "the force piecewise linear in p. 'more damaged end': the pressure "
+      "of the end with the larger damage, the end nearer the crack (the "
+      "mean of both when the damages are equal); linear in p for a given "
+      "set of broken bonds, and right also where the crack holds a lower "
+      "pressure than the rock around it. 'Fluid driven/Coupling scheme = "
+      "monolithic' needs it (its Newton step is exact only for a force "
+      "linear in p).",
+      SelectionNames<BrokenBondPressure>{
+        {BrokenBondPressure::larger_end, "larger end"},
+        {BrokenBondPressure::more_damaged_end, "more damaged end"}});
     prm.add_parameter("Residual tolerance",
                       residual_tolerance,
                       "Both solvers stop when |r| <= tolerance |r_0|, r the "

@@ -1,11 +1,11 @@
 // @sect3{The consolidation scene kind (paper Sect. 3.4.1, Ex. 1)}
 //
 // The skeleton and the pore fluid in one system each step
-// (MonolithicConsolidation). The loads act from t = 0+: the first solve
+// (MonolithicCoupledStep). The loads act from t = 0+: the first solve
 // is the undrained response (dt = 0, no time for the fluid to move), the
 // state from which the theta scheme starts. Bonds do not break, so the
 // element properties never change.
-#include <hfpd/coupled/monolithic_consolidation.h>
+#include <hfpd/coupled/monolithic_coupled_step.h>
 #include <hfpd/scene_kinds/scene_kind.h>
 
 #include <iomanip>
@@ -46,9 +46,9 @@ namespace hfpd
       {
         fields = &f;
         consolidation =
-          std::make_unique<MonolithicConsolidation<dim>>(f.flow,
-                                                         *f.quasi_static,
-                                                         prm);
+          std::make_unique<MonolithicCoupledStep<dim>>(f.flow,
+                                                       *f.quasi_static,
+                                                       prm);
       }
 
       std::vector<std::string>
@@ -115,10 +115,10 @@ namespace hfpd
       }
 
     private:
-      const Parameters                             &prm;
-      SceneFields<dim>                             *fields = nullptr;
-      std::unique_ptr<MonolithicConsolidation<dim>> consolidation;
-      typename MonolithicConsolidation<dim>::Report report;
+      const Parameters                           &prm;
+      SceneFields<dim>                           *fields = nullptr;
+      std::unique_ptr<MonolithicCoupledStep<dim>> consolidation;
+      typename MonolithicCoupledStep<dim>::Report report;
     };
   } // namespace
 

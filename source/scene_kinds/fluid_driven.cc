@@ -37,6 +37,14 @@ namespace hfpd
           throw InputError("Scene/Kind = fluid driven: injection drives the "
                            "crack, but 'Injection/Points' is empty; give at "
                            "least one point and its rate.");
+        if (prm.fluid_driven.coupling_scheme == CouplingScheme::monolithic &&
+            prm.solid.broken_bond_pressure == BrokenBondPressure::larger_end)
+          throw InputError(
+            "entry 'Fluid driven/Coupling scheme' = monolithic needs a pore "
+            "force linear in the pressure, but 'Solid/Broken bond pressure' "
+            "= larger end switches between the ends of a broken bond with "
+            "the pressure; set 'Solid/Broken bond pressure = more damaged "
+            "end'.");
       }
 
       bool

@@ -108,7 +108,7 @@ namespace hfpd
             fields->quasi_static->set_pore_pressure(
               fields->flow.pressure(),
               QuasiStaticSolver<dim>::BiotCoefficients::rock(
-                prm.material.biot_coefficient));
+                prm.material.biot_coefficient, prm.solid.broken_bond_pressure));
             solid = fields->quasi_static->solve(step, time + dt);
           }
         result.bonds_broken   = solid.bonds_broken;

@@ -8,7 +8,7 @@
 // centre over that value, and the sign.
 #include <deal.II/distributed/tria.h>
 
-#include <hfpd/coupled/monolithic_consolidation.h>
+#include <hfpd/coupled/monolithic_coupled_step.h>
 #include <hfpd/coupling/damage_permeability_coupling.h>
 #include <hfpd/flow/darcy_flow.h>
 #include <hfpd/peridynamics/peridynamic_solid.h>
@@ -31,8 +31,8 @@ centre_pressure(const std::string &text, const double dt)
   coupling.update(flow.dof_handler(), nullptr);
   hfpd::PeridynamicSolid<2> solid(scene, flow.dof_handler(), MPI_COMM_WORLD);
   solid.setup(true);
-  hfpd::QuasiStaticSolver<2>       quasi_static(solid, prm);
-  hfpd::MonolithicConsolidation<2> step(flow, quasi_static, prm);
+  hfpd::QuasiStaticSolver<2>     quasi_static(solid, prm);
+  hfpd::MonolithicCoupledStep<2> step(flow, quasi_static, prm);
   step.advance(0., dt, coupling, true, 1);
   hfpd::PointEvaluator<2> centre(flow.dof_handler(), {Point<2>(0.2, 0.2)});
   return centre.evaluate(flow.pressure())[0];

@@ -11,7 +11,7 @@
 // from the drained face and from where on it equals P0 (within 1e-3).
 #include <deal.II/distributed/tria.h>
 
-#include <hfpd/coupled/monolithic_consolidation.h>
+#include <hfpd/coupled/monolithic_coupled_step.h>
 #include <hfpd/coupling/damage_permeability_coupling.h>
 #include <hfpd/flow/darcy_flow.h>
 #include <hfpd/peridynamics/peridynamic_solid.h>
@@ -53,8 +53,8 @@ undrained_axis(const std::string &pore_force, const std::string &stabilisation)
   coupling.update(flow.dof_handler(), nullptr);
   hfpd::PeridynamicSolid<2> solid(scene, flow.dof_handler(), MPI_COMM_WORLD);
   solid.setup(true);
-  hfpd::QuasiStaticSolver<2>       quasi_static(solid, prm);
-  hfpd::MonolithicConsolidation<2> step(flow, quasi_static, prm);
+  hfpd::QuasiStaticSolver<2>     quasi_static(solid, prm);
+  hfpd::MonolithicCoupledStep<2> step(flow, quasi_static, prm);
   step.advance(0., 0., coupling, true, 0);
   std::vector<Point<2>> axis;
   for (unsigned int i = 0; i <= 50; ++i)

@@ -1,6 +1,7 @@
 // hfpd: one coupled step of the flow and the solid for fluid-driven fracture
 // ('Fluid driven/Coupling scheme': the paper's staggered step, a stabilised
-// single pass, or the fixed-stress iteration). The paper's staggered step
+// single pass, the fixed-stress iteration, or the monolithic u-p step of
+// MonolithicCoupledStep with bond breaking). The paper's staggered step
 // (Sect. 3.4.3 and its flow chart, Fig. 3) is:
 //
 //   1. the pressure, implicitly, with the skeleton's volume change of the
@@ -37,11 +38,13 @@
 
 #include <deal.II/lac/trilinos_vector.h>
 
+#include <hfpd/coupled/monolithic_coupled_step.h>
 #include <hfpd/flow/biot_coupling_matrix.h>
 #include <hfpd/flow/darcy_flow.h>
 #include <hfpd/flow/fixed_stress_flow_step.h>
 #include <hfpd/peridynamics/quasi_static_solver.h>
 
+#include <memory>
 #include <vector>
 
 namespace hfpd
@@ -61,7 +64,8 @@ namespace hfpd
       typename DarcyFlow<dim>::StepReport     flow;
       typename QuasiStaticSolver<dim>::Report solid; // summed over iterations
       unsigned int                            coupling_iterations = 0;
-      double                                  pressure_change     = 0;
+      unsigned int factorisations  = 0; // 'monolithic': of the u-p system
+      double       pressure_change = 0;
     };
 
     /// Steps 1 and 2 from @p time to @p time + @p dt. Throws NumericalError
@@ -98,12 +102,14 @@ namespace hfpd
     void
     extrapolate_displacement(const std::vector<double> &u_n);
 
-    DarcyFlow<dim>               &flow;
-    QuasiStaticSolver<dim>       &solid;
-    const Parameters             &prm;
-    FixedStressFlowStep<dim>      fixed_stress;
-    BiotCouplingMatrix<dim>       biot;
-    bool                          biot_assembled = false;
+    DarcyFlow<dim>          &flow;
+    QuasiStaticSolver<dim>  &solid;
+    const Parameters        &prm;
+    FixedStressFlowStep<dim> fixed_stress;
+    /// 'monolithic': the whole step.
+    std::unique_ptr<MonolithicCoupledStep<dim>> monolithic;
+    BiotCouplingMatrix<dim>                     biot;
+    bool                                        biot_assembled = false;
     std::vector<double>           u_previous; // u^{n-1}, dim per local node
     TrilinosWrappers::MPI::Vector p_previous; // p^{n-1} (ghosted)
     TrilinosWrappers::MPI::Vector du, volume;

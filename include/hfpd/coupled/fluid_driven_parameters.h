@@ -14,7 +14,8 @@ namespace hfpd
   {
     staggered,
     stabilised_staggered,
-    fixed_stress
+    fixed_stress,
+    monolithic
   };
 
   /// Where the fixed-stress iteration starts.

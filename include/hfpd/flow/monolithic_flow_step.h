@@ -1,5 +1,5 @@
 // hfpd: a monolithic scheme's access to a step of the Darcy flow, for
-// MonolithicConsolidation: assemble the flow's part of the step,
+// MonolithicCoupledStep: assemble the flow's part of the step,
 // (S + theta dt H) p^{n+1} = rhs with the constraints of t + dt and both
 // sides divided by scale(); then the caller solves the coupled system with
 // its own coupling terms; then complete() with the solution. The flow's
@@ -19,11 +19,14 @@ namespace hfpd
   public:
     using StepReport = typename DarcyFlow<dim>::StepReport;
 
-    explicit MonolithicFlowStep(DarcyFlow<dim> &flow)
+    /// With @p stabilise_automatically, 'Flow/Pressure stabilisation =
+    /// automatic' switches the stabilisation on: consolidation's undrained
+    /// step (dt = 0) is the undrained limit itself.
+    explicit MonolithicFlowStep(DarcyFlow<dim> &flow,
+                                const bool      stabilise_automatically = true)
       : flow(flow)
     {
-      // The undrained step (dt = 0) is the undrained limit itself.
-      flow.enable_pressure_stabilisation(true);
+      flow.enable_pressure_stabilisation(stabilise_automatically);
     }
 
     /// Assemble the step from @p time to @p time + @p dt. Returns whether

@@ -15,7 +15,9 @@
 //   F^p_i = -d V_i sum_j w V_j (alpha p_i/m_i + alpha p_j/m_j) xi,
 // which is -alpha grad p for a smooth p and zero for a uniform one; alpha
 // is the rock's on intact bonds and the crack's (1, erratum E13) on broken
-// ones, which carry the larger of the two nodal pressures.
+// ones, which carry the crack's pressure: the larger of the two nodal
+// pressures, or that of the more damaged end ('Solid/Broken bond
+// pressure').
 // A uniform strain gives the collapsed stress lambda tr(eps) I + 2 mu eps.
 #ifndef hfpd_osb_force_state_h
 #define hfpd_osb_force_state_h
@@ -23,6 +25,7 @@
 #include <deal.II/base/symmetric_tensor.h>
 
 #include <hfpd/peridynamics/peridynamic_solid.h>
+#include <hfpd/peridynamics/solid_parameters.h>
 
 #include <vector>
 
@@ -61,20 +64,23 @@ namespace hfpd
     /// pressure (1; physics.md erratum E13).
     struct BiotCoefficients
     {
-      double intact = 1;
-      double broken = 1;
+      double             intact = 1;
+      double             broken = 1;
+      BrokenBondPressure crack  = BrokenBondPressure::larger_end;
 
-      /// A rock of Biot coefficient @p alpha_r with fluid-filled cracks.
+      /// A rock of Biot coefficient @p alpha_r with fluid-filled cracks
+      /// whose pressure is on broken bonds as @p rule says.
       static BiotCoefficients
-      rock(const double alpha_r)
+      rock(const double             alpha_r,
+           const BrokenBondPressure rule = BrokenBondPressure::larger_end)
       {
-        return {alpha_r, 1.};
+        return {alpha_r, 1., rule};
       }
       /// No PD pore-pressure force (the finite element one acts instead).
       static BiotCoefficients
       none()
       {
-        return {0., 0.};
+        return {0., 0., BrokenBondPressure::larger_end};
       }
     };
 
@@ -141,6 +147,22 @@ namespace hfpd
     const double b, c, d;
 
   private:
+    /// The share of p_i in the crack pressure of the broken bond from i to
+    /// j (that of p_j is 1 minus it).
+    double
+    crack_share(const std::size_t          i,
+                const std::size_t          j,
+                const std::vector<double> &p,
+                const BiotCoefficients    &biot) const
+    {
+      if (biot.crack == BrokenBondPressure::larger_end)
+        return p[i] >= p[j] ? 1. : 0.;
+      // Damage differs by at least one bond's share where it differs at
+      // all; below that it is round-off of equal families.
+      const double tie = 1e-9, d_i = solid.damage[i], d_j = solid.damage[j];
+      return d_i > d_j + tie ? 1. : (d_j > d_i + tie ? 0. : 0.5);
+    }
+
     const PeridynamicSolid<dim> &solid;
     std::vector<double>          m, inv_m;
     // Per bond, zero once broken, so that the force loops need neither a

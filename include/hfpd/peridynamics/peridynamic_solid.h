@@ -145,7 +145,7 @@ namespace hfpd
     std::vector<Point<dim>>              position;
     std::vector<types::global_dof_index> global_index;
     std::vector<double>                  volume;
-    /// Damage of the owned nodes.
+    /// Damage of the local nodes (the halo's from their owners).
     std::vector<double> damage;
 
   private:

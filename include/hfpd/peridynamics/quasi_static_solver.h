@@ -169,7 +169,7 @@ namespace hfpd
       return last_plate_reaction;
     }
     /// Set the plate's displacement in displacement() (a coupled scheme
-    /// that finds U itself: MonolithicConsolidation).
+    /// that finds U itself: MonolithicCoupledStep).
     void
     set_plate_displacement(const double U);
     /// The force the plate exerts on the body at displacement(): minus the

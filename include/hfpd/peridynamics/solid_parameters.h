@@ -10,6 +10,13 @@
 
 namespace hfpd
 {
+  /// Which nodal pressure a broken bond's ends carry, the crack's.
+  enum class BrokenBondPressure
+  {
+    larger_end,      // max(p_i, p_j)
+    more_damaged_end // the end nearer the crack; the mean on a tie
+  };
+
   using dealii::ParameterHandler;
 
   /// How a neighbour's volume enters the bond sums.
@@ -64,6 +71,7 @@ namespace hfpd
     NewtonOperator       newton_operator       = NewtonOperator::matrix_free;
     MultigridAggregation multigrid_aggregation = MultigridAggregation::smoothed;
     PorePressureForce    pore_pressure_force   = PorePressureForce::peridynamic;
+    BrokenBondPressure   broken_bond_pressure  = BrokenBondPressure::larger_end;
     double               residual_tolerance    = 1e-8;
     unsigned int         max_newton_iterations = 10;
     unsigned int         max_adr_iterations    = 2000000;

@@ -48,7 +48,7 @@ namespace hfpd
 
     /// Whether the kind finds a force-loaded 'rigid plate''s displacement
     /// (its solid solves go through QuasiStaticSolver::solve() or
-    /// MonolithicConsolidation, which balance the plate).
+    /// MonolithicCoupledStep, which balance the plate).
     virtual bool
     accepts_force_plate() const
     {

@@ -1,4 +1,4 @@
-#include <hfpd/coupled/monolithic_consolidation.h>
+#include <hfpd/coupled/monolithic_coupled_step.h>
 #include <hfpd/errors.h>
 #include <hfpd/linear_algebra/interleaved_numbering.h>
 #include <hfpd/linear_algebra/trilinos_row.h>
@@ -11,12 +11,14 @@
 namespace hfpd
 {
   template <int dim>
-  MonolithicConsolidation<dim>::MonolithicConsolidation(
+  MonolithicCoupledStep<dim>::MonolithicCoupledStep(
     DarcyFlow<dim>         &flow,
     QuasiStaticSolver<dim> &solid,
-    const Parameters       &prm)
+    const Parameters       &prm,
+    const Options          &options)
     : flow(flow)
-    , flow_step(flow)
+    , options(options)
+    , flow_step(flow, options.stabilise_automatically)
     , solid(solid)
     , prm(prm)
     , biot(flow.dof_handler())
@@ -25,7 +27,8 @@ namespace hfpd
     , pore_force_coefficients(
         fe_pore_force ? QuasiStaticSolver<dim>::BiotCoefficients::none() :
                         QuasiStaticSolver<dim>::BiotCoefficients::rock(
-                          prm.material.biot_coefficient))
+                          prm.material.biot_coefficient,
+                          prm.solid.broken_bond_pressure))
     , direct(solid.peridynamic_solid().communicator(),
              fe_pore_force ? SparseDirectMumps::Symmetry::symmetric_indefinite :
                              SparseDirectMumps::Symmetry::general)
@@ -46,7 +49,7 @@ namespace hfpd
   // so dropping its column changes nothing but the symmetry.
   template <int dim>
   void
-  MonolithicConsolidation<dim>::assemble_jacobian()
+  MonolithicCoupledStep<dim>::assemble_jacobian()
   {
     const auto  &pd          = solid.peridynamic_solid();
     const auto  &forces      = solid.force_state();
@@ -134,8 +137,26 @@ namespace hfpd
   }
 
   template <int dim>
-  typename MonolithicConsolidation<dim>::Report
-  MonolithicConsolidation<dim>::advance(
+  void
+  MonolithicCoupledStep<dim>::factorise(const double dt, Report &report)
+  {
+    {
+      const auto scope =
+        section(solid.timer(), options.name + ": assemble Jacobian");
+      assemble_jacobian();
+    }
+    const auto scope = section(solid.timer(), options.name + ": factorise");
+    direct.factorize(owned.size(), jacobian);
+    jacobian_current  = true;
+    jacobian_stale    = false;
+    jacobian_revision = solid.tangent_revision();
+    jacobian_dt       = dt;
+    ++report.factorisations;
+  }
+
+  template <int dim>
+  typename MonolithicCoupledStep<dim>::Report
+  MonolithicCoupledStep<dim>::advance(
     const double                           time,
     const double                           dt,
     const DamagePermeabilityCoupling<dim> &coupling,
@@ -149,9 +170,11 @@ namespace hfpd
         biot.assemble(coupling);
         biot_assembled = true;
       }
-    if (rebuilt || properties_changed ||
-        solid.tangent_revision() != jacobian_revision)
+    if (dt != jacobian_dt)
       jacobian_current = false;
+    else if (rebuilt || properties_changed ||
+             solid.tangent_revision() != jacobian_revision)
+      jacobian_stale = true;
 
     // The trial state: p^n with the prescribed pressures of t + dt, u^n
     // with the prescribed displacements (set by update_loads()).
@@ -167,15 +190,14 @@ namespace hfpd
       balance_force_plate(time, dt, step, u_old, p, volume, report);
     else if (solid.has_rigid_plate())
       solid.measure_plate_reaction(pore_force_at_nodes(p));
-    jacobian_revision = solid.tangent_revision();
-    report.flow       = flow_step.complete(p, time, dt, coupling, volume);
+    report.flow = flow_step.complete(p, time, dt, coupling, volume);
     report.flow.linear_iterations = report.iterations;
     return report;
   }
 
   template <int dim>
   std::vector<double>
-  MonolithicConsolidation<dim>::pore_force_at_nodes(
+  MonolithicCoupledStep<dim>::pore_force_at_nodes(
     const TrilinosWrappers::MPI::Vector &p)
   {
     if (!fe_pore_force)
@@ -199,7 +221,7 @@ namespace hfpd
   // and backward substitution per step.
   template <int dim>
   void
-  MonolithicConsolidation<dim>::balance_force_plate(
+  MonolithicCoupledStep<dim>::balance_force_plate(
     const double                   time,
     const double                   dt,
     const unsigned int             step,
@@ -257,13 +279,13 @@ namespace hfpd
 
   template <int dim>
   void
-  MonolithicConsolidation<dim>::iterate(const double                   time,
-                                        const double                   dt,
-                                        const unsigned int             step,
-                                        const std::vector<double>     &u_old,
-                                        TrilinosWrappers::MPI::Vector &p,
-                                        TrilinosWrappers::MPI::Vector &volume,
-                                        Report                        &report)
+  MonolithicCoupledStep<dim>::iterate(const double                   time,
+                                      const double                   dt,
+                                      const unsigned int             step,
+                                      const std::vector<double>     &u_old,
+                                      TrilinosWrappers::MPI::Vector &p,
+                                      TrilinosWrappers::MPI::Vector &volume,
+                                      Report                        &report)
   {
     const auto &pd          = solid.peridynamic_solid();
     const auto  comm        = pd.communicator();
@@ -271,7 +293,7 @@ namespace hfpd
     const auto &constraints = flow_step.constraints();
     const auto  where       = [&]() {
       std::ostringstream s;
-      s << "consolidation, step " << step << ", t = " << time + dt << " s: ";
+      s << options.name << ", step " << step << ", t = " << time + dt << " s: ";
       return s.str();
     };
     TrilinosWrappers::MPI::Vector p_ghosted(flow_step.old_pressure());
@@ -282,6 +304,14 @@ namespace hfpd
     std::vector<double> r_u;
     const double        tolerance   = prm.solid.residual_tolerance;
     double              reference_u = 0, reference_p = 0;
+    // A solve with stale factors is undone when it did not cut the
+    // residual by reuse_reduction: the state before it, and its residual.
+    std::vector<double>           u_before;
+    TrilinosWrappers::MPI::Vector p_before;
+    bool                          solved_stale = false;
+    double                        before       = 0;
+    // The solve count at the last converged state (bonds broke there).
+    unsigned int round_start = 0;
     for (unsigned int iteration = 0;; ++iteration)
       {
         // The 'finite element' pore force is added here, Q p; the
@@ -321,7 +351,8 @@ namespace hfpd
             r_p[g] = 0;
         r_p.compress(VectorOperation::insert);
         const double norm_p = r_p.l2_norm();
-        if (!std::isfinite(norm_u) || !std::isfinite(norm_p))
+        const bool   finite = std::isfinite(norm_u) && std::isfinite(norm_p);
+        if (!finite && !solved_stale)
           throw NumericalError(where() +
                                "the residual of the u-p system is not finite.");
         if (iteration == 0)
@@ -352,32 +383,71 @@ namespace hfpd
         // iterate: with fixed sides and no traction it is zero at such a
         // trial state, and a reference taken there alone accepted the first
         // solve unchecked.
-        reference_u       = std::max(reference_u, load_u);
-        report.residual_u = reference_u > 0 ? norm_u / reference_u : 0.;
-        report.residual_p = reference_p > 0 ? norm_p / reference_p : 0.;
+        reference_u           = std::max(reference_u, load_u);
+        report.residual_u     = reference_u > 0 ? norm_u / reference_u : 0.;
+        report.residual_p     = reference_p > 0 ? norm_p / reference_p : 0.;
+        const double residual = std::max(report.residual_u, report.residual_p);
+        if (solved_stale && !(finite && residual <= reuse_reduction * before))
+          {
+            // The old factors no longer contract: undo their solve, and
+            // factorise this system.
+            solid.set_free_displacement(u_before);
+            p                = p_before;
+            p_ghosted        = p;
+            solved_stale     = false;
+            jacobian_current = false;
+            --iteration;
+            continue;
+          }
+        if (solved_stale && residual > tolerance)
+          {
+            // They contract, but would they reach the tolerance within the
+            // solves left? Otherwise factorise before the next one.
+            const double needed =
+              std::log(tolerance / residual) / std::log(residual / before);
+            const double left = double(prm.solid.max_newton_iterations) -
+                                (iteration - round_start);
+            if (needed > left - 1)
+              jacobian_current = false;
+          }
+        solved_stale = false;
+        before       = residual;
         if (report.residual_u <= tolerance && report.residual_p <= tolerance)
-          break;
-        if (iteration >= prm.solid.max_newton_iterations)
+          {
+            if (!options.breaks_bonds)
+              break;
+            const auto broken = solid.break_bonds();
+            if (broken == 0)
+              break;
+            report.bonds_broken += broken;
+            if (++report.cascade_rounds >= prm.solid.max_cascade_rounds)
+              {
+                report.cascade_capped = true;
+                break;
+              }
+            // The broken bonds change the tangent: the factors are stale.
+            jacobian_stale = true;
+            round_start    = iteration;
+            --iteration;
+            continue;
+          }
+        if (iteration - round_start >= prm.solid.max_newton_iterations)
           {
             std::ostringstream s;
             s << where() << "|r_u|/|load| = " << report.residual_u
               << ", |r_p|/|rhs| = " << report.residual_p << " after "
-              << iteration
+              << iteration - round_start
               << " solves ('Solid/Maximum Newton iterations'); tolerance "
               << tolerance << ".";
             throw NumericalError(s.str());
           }
         if (!jacobian_current)
+          factorise(dt, report);
+        if (jacobian_stale)
           {
-            {
-              const auto scope =
-                section(solid.timer(), "consolidation: assemble Jacobian");
-              assemble_jacobian();
-            }
-            const auto scope =
-              section(solid.timer(), "consolidation: factorise");
-            direct.factorize(owned.size(), jacobian);
-            jacobian_current = true;
+            u_before     = solid.displacement();
+            p_before     = p;
+            solved_stale = true;
           }
         for (std::size_t i = 0; i < pd.n_owned_nodes(); ++i)
           {
@@ -391,7 +461,7 @@ namespace hfpd
           }
         b.compress(VectorOperation::insert);
         {
-          const auto scope = section(solid.timer(), "consolidation: solve");
+          const auto scope = section(solid.timer(), options.name + ": solve");
           direct.solve(x, b);
         }
         // The frozen components' increments are zero (identity rows).
@@ -410,6 +480,6 @@ namespace hfpd
       }
   }
 
-  template class MonolithicConsolidation<2>;
-  template class MonolithicConsolidation<3>;
+  template class MonolithicCoupledStep<2>;
+  template class MonolithicCoupledStep<3>;
 } // namespace hfpd

@@ -1,5 +1,6 @@
-// hfpd: one step of the monolithic u-p scheme for consolidation (paper
-// Sect. 3.4.1, Eq. 3.2.2), no inertia:
+// hfpd: one step of the monolithic u-p scheme (paper Sect. 3.4.1, Eq.
+// 3.2.2), no inertia, for consolidation and, with bond breaking, for
+// fluid-driven fracture ('Fluid driven/Coupling scheme = monolithic'):
 //   K u^{n+1} - Q_PD p^{n+1} = f^{n+1}                       (solid)
 //   Q^T (u^{n+1} - u^n) + (S + theta dt H) p^{n+1}
 //     = (S - (1 - theta) dt H) p^n + dt f_w^{n+theta}         (fluid)
@@ -32,10 +33,14 @@
 // Hessian of the PD energy, and Q appears in both rows); it is factorised
 // as LDL^T by MUMPS (SparseDirectMumps). With the PD pore force (Q_PD is
 // not Q) it is not symmetric, and MUMPS factorises it as LU. Either way
-// the factorisation is kept while dt and the bonds stay the same. Bonds do
-// not break in consolidation scenes.
-#ifndef hfpd_monolithic_consolidation_h
-#define hfpd_monolithic_consolidation_h
+// the factorisation is kept while dt stays the same: when only the
+// permeability or the bonds changed, the old factors solve the new system
+// as a chord iteration (each solve a step of the fixed-point iteration
+// x += J_old^{-1} r(x), r from the current matrices), and they are rebuilt
+// once a solve cuts the residual by less than 'reuse_reduction' (or when a
+// stale set reaches the iteration limit).
+#ifndef hfpd_monolithic_coupled_step_h
+#define hfpd_monolithic_coupled_step_h
 
 #include <deal.II/base/index_set.h>
 #include <deal.II/lac/trilinos_vector.h>
@@ -46,23 +51,41 @@
 #include <hfpd/linear_algebra/sparse_direct_mumps.h>
 #include <hfpd/peridynamics/quasi_static_solver.h>
 
+#include <string>
+
 namespace hfpd
 {
   using namespace dealii;
 
   template <int dim>
-  class MonolithicConsolidation
+  class MonolithicCoupledStep
   {
   public:
-    MonolithicConsolidation(DarcyFlow<dim>         &flow,
-                            QuasiStaticSolver<dim> &solid,
-                            const Parameters       &prm);
+    /// What the step does besides consolidation's u-p solve.
+    struct Options
+    {
+      /// Break bonds on converged states until none breaks.
+      bool breaks_bonds = false;
+      /// 'Flow/Pressure stabilisation = automatic' switches it on.
+      bool stabilise_automatically = true;
+      /// The scene kind, for the messages.
+      std::string name = "consolidation";
+    };
+
+    MonolithicCoupledStep(DarcyFlow<dim>         &flow,
+                          QuasiStaticSolver<dim> &solid,
+                          const Parameters       &prm,
+                          const Options          &options = Options());
 
     struct Report
     {
-      unsigned int iterations = 0; // solves of the block system
-      double       residual_u = 0; // |r_u|/|load| at the end
-      double       residual_p = 0; // |r_p|/|rhs| at the end
+      unsigned int            iterations     = 0; // solves of the block system
+      double                  residual_u     = 0; // |r_u|/|load| at the end
+      double                  residual_p     = 0; // |r_p|/|rhs| at the end
+      unsigned int            factorisations = 0;
+      types::global_dof_index bonds_broken   = 0;
+      unsigned int            cascade_rounds = 0;
+      bool                    cascade_capped = false;
       typename DarcyFlow<dim>::StepReport flow;
     };
 
@@ -98,6 +121,9 @@ namespace hfpd
   private:
     void
     assemble_jacobian();
+    /// Assemble and factorise the Jacobian at the current state.
+    void
+    factorise(const double dt, Report &report);
     /// Solves of the u-p system from the trial state (displacement() with
     /// the prescribed values, @p p) until both residuals hold; @p volume
     /// gets Q^T (u - @p u_old).
@@ -129,6 +155,7 @@ namespace hfpd
     }
 
     DarcyFlow<dim>         &flow;
+    const Options           options;
     MonolithicFlowStep<dim> flow_step;
     QuasiStaticSolver<dim> &solid;
     const Parameters       &prm;
@@ -146,10 +173,17 @@ namespace hfpd
     SparseDirectMumps          direct;
     /// The solid rows are divided by this typical tangent diagonal, so that
     /// both halves of the system have entries of order one.
-    double       solid_row_scale   = 1;
-    bool         biot_assembled    = false;
-    bool         jacobian_current  = false;
+    double solid_row_scale = 1;
+    bool   biot_assembled  = false;
+    /// No factors (or for another dt): factorise before the next solve.
+    bool jacobian_current = false;
+    /// The factors are of an older system (permeability or bonds changed):
+    /// a chord iteration, refactorised when it contracts too slowly.
+    bool         jacobian_stale    = false;
     unsigned int jacobian_revision = 0; // the tangent it was assembled for
+    double       jacobian_dt       = -1;
+    /// A solve with stale factors must cut the residual by this much.
+    static constexpr double reuse_reduction = 0.5;
     /// dR/dU of a force plate from the last step's two solves (0: none).
     double plate_stiffness = 0;
   };
