@@ -30,10 +30,10 @@ namespace hfpd
     std::string
     trim(const std::string &s)
     {
-      const auto begin = s.find_first_not_of(" \t\r");
+      const auto begin = s.find_first_not_of(" \t\r\n");
       if (begin == std::string::npos)
         return "";
-      return s.substr(begin, s.find_last_not_of(" \t\r") - begin + 1);
+      return s.substr(begin, s.find_last_not_of(" \t\r\n") - begin + 1);
     }
 
     std::string
@@ -48,10 +48,19 @@ namespace hfpd
     }
   } // namespace
 
+  std::string
+  message_of(const dealii::ExceptionBase &e)
+  {
+    std::ostringstream s;
+    e.print_info(s);
+    return trim(s.str());
+  }
+
   void
   check_names(ParameterHandler  &prm,
               const std::string &text,
-              const std::string &name)
+              const std::string &name,
+              const bool         with_line_numbers)
   {
     std::stringstream json;
     prm.print_parameters(json, ParameterHandler::JSON);
@@ -94,7 +103,9 @@ namespace hfpd
         line = trim(joined + line);
         joined.clear();
         const std::string at =
-          "line " + std::to_string(start) + " of '" + name + "': ";
+          with_line_numbers ?
+            "line " + std::to_string(start) + " of '" + name + "': " :
+            name + ": ";
         if (line.rfind("subsection ", 0) == 0)
           {
             const std::string sub   = trim(line.substr(11));

@@ -1,6 +1,8 @@
 // hfpd: the command-line driver.
 //
 //   hfpd scene.prm                 run a scene (mpirun -np N hfpd scene.prm)
+//   hfpd scene.prm --set "Geometry/Grid spacing dx = 0.005" ...
+//                                  the same with entries replaced
 //   hfpd --print-parameters        every entry with documentation, default
 //                                  and allowed values
 #include <deal.II/base/mpi.h>
@@ -14,21 +16,36 @@
 #include <cstdlib>
 #include <iostream>
 #include <string>
+#include <vector>
 
 namespace
 {
   void
   print_usage()
   {
-    std::cout << "Usage: hfpd SCENE.prm          run a scene\n"
-                 "       hfpd --print-parameters print every entry with its "
-                 "documentation, default and allowed values\n"
-                 "\nScene kinds ('Scene/Kind'):\n"
-              << hfpd::registered_descriptions("scene kind")
-              << "\nExact solutions ('Verification/Exact solution'):\n"
-              << hfpd::registered_descriptions("exact solution")
-              << "\nPermeability laws ('Fracture flow/Permeability law'):\n"
-              << hfpd::registered_descriptions("permeability law");
+    std::cout
+      << "Usage: hfpd SCENE.prm [--set \"Subsection/Entry = value\"]...\n"
+         "                               run a scene\n"
+         "       hfpd --print-parameters print every entry with its "
+         "documentation, default and allowed values\n"
+         "       hfpd --help             this text\n"
+         "\n--set replaces one entry of SCENE.prm after the file is read, "
+         "e.g.\n"
+         "  hfpd SCENE.prm --set \"Geometry/Grid spacing dx = 0.005\" "
+         "--set \"Time/Time step = 2e-3\"\n"
+         "(repeatable, applied in order; the path names the subsections, "
+         "nested ones\n"
+         "as 'Flow boundary conditions/Left/Value'). Each is checked like "
+         "an entry of\n"
+         "the file: an unknown name or a bad value stops before any output "
+         "(exit 2),\n"
+         "and used_parameters.prm records the value that ran.\n"
+         "\nScene kinds ('Scene/Kind'):\n"
+      << hfpd::registered_descriptions("scene kind")
+      << "\nExact solutions ('Verification/Exact solution'):\n"
+      << hfpd::registered_descriptions("exact solution")
+      << "\nPermeability laws ('Fracture flow/Permeability law'):\n"
+      << hfpd::registered_descriptions("permeability law");
   }
 } // namespace
 
@@ -47,18 +64,34 @@ main(int argc, char **argv)
   const MPI_Comm                   comm = MPI_COMM_WORLD;
   const bool root = Utilities::MPI::this_mpi_process(comm) == 0;
 
-  if (argc != 2)
+  // One scene or option and any number of --set overrides, in any order.
+  std::string              argument;
+  std::vector<std::string> overrides;
+  bool                     command_line_ok = true;
+  for (int i = 1; i < argc; ++i)
     {
-      if (root)
-        print_usage();
-      return 1;
+      const std::string word = argv[i];
+      if (word == "--set" && i + 1 < argc)
+        overrides.emplace_back(argv[++i]);
+      else if (word.rfind("--set=", 0) == 0)
+        overrides.emplace_back(word.substr(6));
+      else if (argument.empty() && word != "--set")
+        argument = word;
+      else
+        command_line_ok = false;
     }
-  const std::string argument = argv[1];
   if (argument == "--help" || argument == "-h")
     {
       if (root)
         print_usage();
       return 0;
+    }
+  if (!command_line_ok || argument.empty() ||
+      (argument == "--print-parameters" && !overrides.empty()))
+    {
+      if (root)
+        print_usage();
+      return 1;
     }
 
   ParameterHandler prm_handler;
@@ -72,7 +105,7 @@ main(int argc, char **argv)
             hfpd::Parameters::print_documented(prm_handler, std::cout);
           return 0;
         }
-      prm.read(prm_handler, argument);
+      prm.read(prm_handler, argument, overrides);
       if (prm.dimension == 2)
         hfpd::HydraulicFractureProblem<2>(prm, prm_handler, comm).run();
       else

@@ -2,6 +2,7 @@
 #include <deal.II/base/utilities.h>
 
 #include <hfpd/input_check.h>
+#include <hfpd/parameter_override.h>
 #include <hfpd/parameters.h>
 #include <hfpd/plugin_registry.h>
 
@@ -43,21 +44,6 @@ namespace hfpd
 
   namespace
   {
-    // deal.II's exception text carries the file, line, entry, value and
-    // pattern in its "additional information"; keep only that part.
-    std::string
-    message_of(const dealii::ExceptionBase &e)
-    {
-      std::ostringstream s;
-      e.print_info(s);
-      std::string text = s.str();
-      while (!text.empty() && (text.back() == '\n' || text.back() == ' '))
-        text.pop_back();
-      while (!text.empty() && (text.front() == '\n' || text.front() == ' '))
-        text.erase(0, 1);
-      return text;
-    }
-
     void
     print_tree(const boost::property_tree::ptree &tree,
                std::ostream                      &out,
@@ -99,7 +85,9 @@ namespace hfpd
   }
 
   void
-  Parameters::read(ParameterHandler &prm, const std::string &filename)
+  Parameters::read(ParameterHandler               &prm,
+                   const std::string              &filename,
+                   const std::vector<std::string> &overrides)
   {
     add_parameters(prm);
     std::ifstream file(filename);
@@ -120,6 +108,8 @@ namespace hfpd
         throw InputError("in parameter file '" + filename + "':\n" +
                          message_of(e));
       }
+    for (const auto &override_text : overrides)
+      apply_override(prm, override_text);
   }
 
   void

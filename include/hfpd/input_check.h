@@ -20,11 +20,19 @@ namespace hfpd
 
   /// Throw InputError at the first line of @p text (read from @p name) that
   /// enters a subsection or sets an entry that @p prm does not declare,
-  /// naming the line, the subsection and the names allowed there.
+  /// naming the line, the subsection and the names allowed there. Without
+  /// @p with_line_numbers the message names only @p name: a text made from
+  /// a command-line override has lines the user never wrote.
   void
   check_names(dealii::ParameterHandler &prm,
               const std::string        &text,
-              const std::string        &name);
+              const std::string        &name,
+              const bool                with_line_numbers = true);
+
+  /// The part of a deal.II exception's text that says what is wrong (the
+  /// "additional information"), without the source location around it.
+  std::string
+  message_of(const dealii::ExceptionBase &e);
 } // namespace hfpd
 
 #endif

@@ -21,6 +21,7 @@
 
 #include <ostream>
 #include <string>
+#include <vector>
 
 namespace hfpd
 {
@@ -59,11 +60,15 @@ namespace hfpd
     void
     add_parameters(ParameterHandler &prm);
 
-    /// Declare everything, read @p filename and parse it. Any unknown entry,
-    /// malformed or out-of-range value throws InputError naming the file,
-    /// the line, the entry, the value and the allowed pattern.
+    /// Declare everything, read @p filename and parse it, then apply the
+    /// command-line @p overrides ("Subsection/Entry = value", in order:
+    /// apply_override()). Any unknown entry, malformed or out-of-range value
+    /// throws InputError naming the file and line or the override, the
+    /// entry, the value and the allowed pattern.
     void
-    read(ParameterHandler &prm, const std::string &filename);
+    read(ParameterHandler               &prm,
+         const std::string              &filename,
+         const std::vector<std::string> &overrides = {});
 
     /// Print every declared entry with its documentation, default and
     /// allowed values, in .prm syntax (hfpd --print-parameters).
