@@ -14,13 +14,4 @@ execute_process(COMMAND ${_command}
 if(NOT _result EQUAL 0)
   message(FATAL_ERROR "${STEP} ${PRM} failed (${_result}):\n${_errors}")
 endif()
-execute_process(COMMAND ${NUMDIFF} -q -a 1e-6 -r 1e-8
-  -s " \t\n=,:;<>[](){}^" ${WORK}/output ${REFERENCE}
-  OUTPUT_VARIABLE _diff
-  RESULT_VARIABLE _result)
-if(NOT _result EQUAL 0)
-  execute_process(COMMAND ${NUMDIFF} -a 1e-6 -r 1e-8
-    -s " \t\n=,:;<>[](){}^" ${WORK}/output ${REFERENCE}
-    OUTPUT_VARIABLE _diff)
-  message(FATAL_ERROR "${WORK}/output differs from ${REFERENCE}:\n${_diff}")
-endif()
+include(${CMAKE_CURRENT_LIST_DIR}/../compare_output.cmake)
