@@ -1,0 +1,55 @@
+#!/usr/bin/env bash
+# Accuracy against cost, made by scripts/study.py: one study per example,
+# its CSV and table into doc/accuracy_cost_EXAMPLE.csv and .md and its plot
+# into doc/figures/accuracy_cost_EXAMPLE.png (doc/accuracy_cost.md shows
+# them).
+# Finished runs are kept under study-results/ and reused on a re-run.
+# Usage (after scripts/hfpd.sh): bash benchmarks/accuracy_cost.sh ex2 [JOBS]
+set -euo pipefail
+cd "$(dirname "$0")/.."
+source scripts/ensure_matplotlib.sh
+example=${1:?"which study: ex2"}
+jobs=${2:-1}
+# study NAME SCENE ARGS...: one study into study-results/NAME, its table
+# and plot into doc/.
+study() {
+  local name=$1
+  shift
+  /usr/bin/python3 scripts/study.py "$@" --jobs "$jobs" \
+    --out "study-results/$name"
+  cp "study-results/$name/study.csv" "doc/accuracy_cost_$name.csv"
+  cp "study-results/$name/study.md" "doc/accuracy_cost_$name.md"
+  cp "study-results/$name/study.png" "doc/figures/accuracy_cost_$name.png"
+}
+case "$example" in
+  ex2)
+    # Paper Ex. 2 (flow only, exact solution): dx, the time step as T_d
+    # per step (dt = T_d L^2/D, D = 165 m^2/s) and theta. The crack stays
+    # half a cell above a grid line at every dx (as in the shipped coarse
+    # and fine scenes), so that both its node rows see it alike.
+    crack_y='{(floor(0.25/dx + 1e-9) + 0.5)*dx}'
+    ex2=(prm/single_crack_diffusion_coarse.prm
+      --set "Cracks/Initial cracks = 0, $crack_y : 1, $crack_y"
+      --set "Output/Probe points = 0.5, $crack_y"
+      --set "Output/Sample lines = "
+      --set "Output/Sample times = "
+      --set "Output/Write VTU = false"
+      --set "Output/Screen = quiet")
+    study ex2 "${ex2[@]}" \
+      --knob dx "Geometry/Grid spacing dx" 0.02 0.01 0.005 \
+      --knob dt "Time/Time step" 1.515e-6 6.06e-6 2.424e-5 9.697e-5 \
+      --knob theta "Time/Theta" 0.5 1 \
+      --baseline "dx=0.005,dt=1.515e-6,theta=0.5" \
+      --title "Ex. 2 (single crack diffusion): worst |P - P_exact|/P0"
+    # The horizon ratio m at two grids, the step T_d = 1e-3 and theta = 1.
+    study ex2_m "${ex2[@]}" \
+      --knob dx "Geometry/Grid spacing dx" 0.01 0.005 \
+      --knob m "Peridynamics/Horizon ratio m" 2 3 4 6 \
+      --set "Time/Time step = 6.06e-6" --set "Time/Theta = 1" \
+      --title "Ex. 2: the horizon ratio m (dt = T_d 1e-3, theta = 1)"
+    ;;
+  *)
+    echo "unknown study '$example' (ex2)" >&2
+    exit 1
+    ;;
+esac
