@@ -94,6 +94,12 @@ def parse_arguments(argv):
         help="the run of the paper's settings, 'name=value,...': the "
         "cheapest settings are given relative to its cost")
     parser.add_argument(
+        "--norm", choices=["max", "l2"], default="max",
+        help="against a reference run: the largest difference over the "
+        "largest reference value (max, the default), or the root of the "
+        "summed squares of the differences over that of the reference "
+        "values (l2: kinder to a peak that comes a step early or late)")
+    parser.add_argument(
         "--measure", default=None,
         help="the quantity whose error the table and the plot show "
         "(default the largest over all quantities)")
@@ -289,9 +295,11 @@ def scene_kind(results):
 
 
 def verification_errors(results):
-    """Per quantity of verification.csv: max |computed - reference| over
-    max |reference| (Ex. 2's P/P0 has reference 1 at the left edge, so
-    this is its max |P - P_exact|/P0)."""
+    """Per quantity of verification.csv, its largest error. A dimensionless
+    quantity (a '/' in its name: Ex. 2's P/P0, Ex. 1's p/P0) is scaled by
+    the scene already, so its error is the largest abs_error, the scene's
+    own measure; a dimensional one (Ex. 3's half opening [m], pressures
+    [Pa]) is scaled here by its largest reference value."""
     path = os.path.join(results, "verification.csv")
     if not os.path.exists(path):
         return None
@@ -301,7 +309,8 @@ def verification_errors(results):
         rows = [i for i, q in enumerate(columns["quantity"]) if q == quantity]
         computed = [float(columns["computed"][i]) for i in rows]
         reference = [float(columns["reference"][i]) for i in rows]
-        scale = max(abs(r) for r in reference) or 1.0
+        scale = 1.0 if "/" in quantity else \
+            (max(abs(r) for r in reference) or 1.0)
         errors[quantity] = max(abs(c - r) for c, r in
                                zip(computed, reference)) / scale
     return errors
@@ -345,7 +354,7 @@ def interpolate(times, values, t):
     return (1 - w) * values[lo] + w * values[hi]
 
 
-def series_errors(series, reference):
+def series_errors(series, reference, norm):
     errors = {}
     for quantity, (t_ref, v_ref) in reference.items():
         if quantity not in series:
@@ -354,9 +363,14 @@ def series_errors(series, reference):
         pairs = [(interpolate(times, values, t), v)
                  for t, v in zip(t_ref, v_ref)]
         pairs = [(a, b) for a, b in pairs if a is not None]
-        scale = max((abs(b) for _, b in pairs), default=0.0)
+        if norm == "l2":
+            scale = math.sqrt(sum(b * b for _, b in pairs))
+            difference = math.sqrt(sum((a - b)**2 for a, b in pairs))
+        else:
+            scale = max((abs(b) for _, b in pairs), default=0.0)
+            difference = max((abs(a - b) for a, b in pairs), default=0.0)
         if pairs and scale > 0:
-            errors[quantity] = max(abs(a - b) for a, b in pairs) / scale
+            errors[quantity] = difference / scale
     return errors
 
 
@@ -405,11 +419,11 @@ def measure(args, records):
     reference_series = time_series(reference_dir, kind)
     for record in finished:
         record["errors"] = series_errors(time_series(record["results"], kind),
-                                         reference_series)
+                                         reference_series, args.norm)
     if reference is not None:
         # Its error is zero by definition: not a point of the trade.
         reference["errors"] = None
-    return (f"the reference run {label} ({kind}: "
+    return (f"the reference run {label} ({args.norm} norm over time; {kind}: "
             f"{', '.join(sorted(reference_series))})")
 
 

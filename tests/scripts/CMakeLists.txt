@@ -1,0 +1,16 @@
+# The Python scripts under scripts/ that the docs' tables come from, run on
+# small scenes (each test is a Python program here that exits nonzero when
+# a check fails). Debian's python3: the system one has its matplotlib.
+find_program(HFPD_PYTHON3 NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(NOT HFPD_PYTHON3)
+  find_program(HFPD_PYTHON3 python3)
+endif()
+if(NOT HFPD_PYTHON3)
+  message(WARNING "python3 not found: the tests of scripts/ are skipped")
+  return()
+endif()
+add_test(NAME scripts/study_driver
+  COMMAND ${HFPD_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/study_driver.py
+    ${CMAKE_SOURCE_DIR} $<TARGET_FILE:hfpd>
+    ${CMAKE_CURRENT_BINARY_DIR}/study_driver)
+set_tests_properties(scripts/study_driver PROPERTIES TIMEOUT 300)
