@@ -70,7 +70,6 @@ if len(rows) == 2:
     check(rows["dt=1.212e-4"].get("error:p_max", "") != "",
           "flow only: p_max compared")
 
-print(f"{0 if failures else 1} passed, {len(failures)} failed" if False else
-      f"study_driver: {len(failures)} check(s) failed" if failures else
+print(f"study_driver: {len(failures)} check(s) failed" if failures else
       "study_driver: all checks passed")
 sys.exit(1 if failures else 0)
