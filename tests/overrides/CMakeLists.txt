@@ -20,7 +20,16 @@ foreach(_argument_file ${_arguments})
       -DSOURCE_DIR=${CMAKE_SOURCE_DIR}
       -DREFERENCE=${CMAKE_CURRENT_SOURCE_DIR}/${_name}.output
       -DNUMDIFF=${HFPD_NUMDIFF}
+      -DMPIEXEC=${DEAL_II_MPIEXEC}
+      -DNUMPROC_FLAG=${DEAL_II_MPIEXEC_NUMPROC_FLAG}
       -DWORK=${CMAKE_CURRENT_BINARY_DIR}/${_name}
       -P ${CMAKE_CURRENT_SOURCE_DIR}/run_override.cmake)
-  set_tests_properties(overrides/${_name} PROPERTIES TIMEOUT 120)
+  # Two-rank tests take two processors (ctest -j).
+  file(STRINGS ${_argument_file} _ranks REGEX "^ranks [0-9]+$")
+  string(REGEX REPLACE "^ranks " "" _ranks "${_ranks}")
+  if(NOT _ranks)
+    set(_ranks 1)
+  endif()
+  set_tests_properties(overrides/${_name} PROPERTIES TIMEOUT 120
+    PROCESSORS ${_ranks})
 endforeach()

@@ -1,12 +1,14 @@
 # Run hfpd on a scene with the --set overrides of one NAME.args file and
 # check the result (cmake -P; the variables come from CMakeLists.txt here).
 # NAME.args: lines 'scene PATH' (relative to the source tree), 'set
-# OVERRIDE' (one per --set, in order) and 'exit CODE'; '#' starts a comment.
+# OVERRIDE' (one per --set, in order), 'exit CODE' and optionally 'ranks N'
+# (run by mpirun); '#' starts a comment.
 cmake_policy(SET CMP0057 NEW) # if(IN_LIST)
 file(STRINGS ${ARGUMENTS} _lines)
 set(_command ${HFPD})
 set(_overridden_paths)
 set(_expected_exit 0)
+set(_ranks 1)
 foreach(_line ${_lines})
   if(_line MATCHES "^scene (.*)$")
     list(INSERT _command 1 ${SOURCE_DIR}/${CMAKE_MATCH_1})
@@ -19,8 +21,13 @@ foreach(_line ${_lines})
     list(APPEND _overridden_paths "${_path}")
   elseif(_line MATCHES "^exit ([0-9]+)$")
     set(_expected_exit ${CMAKE_MATCH_1})
+  elseif(_line MATCHES "^ranks ([0-9]+)$")
+    set(_ranks ${CMAKE_MATCH_1})
   endif()
 endforeach()
+if(_ranks GREATER 1)
+  list(INSERT _command 0 ${MPIEXEC} ${NUMPROC_FLAG} ${_ranks})
+endif()
 
 # A fresh folder, so that whatever is in it afterwards this run wrote.
 file(REMOVE_RECURSE ${WORK})
