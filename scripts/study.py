@@ -384,8 +384,11 @@ def find_run(records, text, what):
     """The record named by 'name=value,...' (or None for a folder)."""
     if text is None:
         return None
-    wanted = dict(part.split("=", 1) for part in text.split(","))
-    wanted = {k.strip(): v.strip() for k, v in wanted.items()}
+    parts = [part.split("=", 1) for part in text.split(",")]
+    if any(len(part) != 2 for part in parts):
+        sys.exit(f"study.py: the {what} '{text}' is not 'name=value,...' "
+                 "(nor a results folder)")
+    wanted = {k.strip(): v.strip() for k, v in parts}
     for record in records:
         if all(record["setting"].get(k) == v for k, v in wanted.items()):
             return record

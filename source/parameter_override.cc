@@ -26,8 +26,10 @@ namespace hfpd
       malformed = malformed || part.empty();
     if (malformed)
       throw InputError(name + ": expected 'Subsection/.../Entry = value'.");
+    // As in the file, '#' starts a comment.
+    const std::string after_equals = override_text.substr(equals + 1);
     const std::string value =
-      dealii::Utilities::trim(override_text.substr(equals + 1));
+      dealii::Utilities::trim(after_equals.substr(0, after_equals.find('#')));
     const std::string entry = path.back();
     path.pop_back();
 
