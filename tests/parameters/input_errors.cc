@@ -100,6 +100,14 @@ main(int argc, char **argv)
             "subsection Scene\n set Kind = fluid driven\nend\n"
             "subsection Solid boundary conditions\n subsection Left\n"
             "  set Type = fixed\n end\nend\n");
+  try_input(log,
+            "the monolithic fluid-driven step with the larger end's pressure",
+            "subsection Scene\n set Kind = fluid driven\nend\n"
+            "subsection Injection\n set Points = 0.5, 0.5\n"
+            " set Rates = 1e-4\nend\n"
+            "subsection Fluid driven\n set Coupling scheme = monolithic\nend\n"
+            "subsection Solid boundary conditions\n subsection Left\n"
+            "  set Type = fixed\n end\nend\n");
   try_input(
     log,
     "aperture from bonds in a flow-only scene",
