@@ -26,16 +26,16 @@ namespace hfpd
     // The skeleton starts at rest: u^0 = u^{-1}.
     , u_previous(solid.displacement())
   {
-    // The fluid-driven default of 'Flow/Pressure stabilisation =
-    // automatic' is none, as for the other schemes: its term's volume
-    // would enter the crack's volume balance.
+    // 'Flow/Pressure stabilisation = automatic' switches it on for the
+    // monolithic step: in a tight rock its u-p system is near the
+    // undrained limit, where Q1-Q1 needs it (doc/verification.md).
     if (prm.fluid_driven.coupling_scheme == CouplingScheme::monolithic)
       monolithic = std::make_unique<MonolithicCoupledStep<dim>>(
         flow,
         solid,
         prm,
         typename MonolithicCoupledStep<dim>::Options{true,
-                                                     false,
+                                                     true,
                                                      "fluid driven"});
   }
 
@@ -93,7 +93,6 @@ namespace hfpd
         report.solid.cascade_capped = step_report.cascade_capped;
         report.solid.residual       = step_report.residual_u;
         report.coupling_iterations  = step_report.iterations;
-        report.factorisations       = step_report.factorisations;
         return report;
       }
     const MPI_Comm comm = solid.peridynamic_solid().communicator();

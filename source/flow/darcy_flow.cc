@@ -224,10 +224,14 @@ namespace hfpd
   {
     if (stabilisation_compliance == 0)
       return 0;
-    // h of a square (cube) cell: its side.
+    // h of a square (cube) cell: its side. The rock's share (1 - chi_f)
+    // only: a crack's conductance keeps its pressure smooth, and there the
+    // term's volume, beta_s L dp, would be fluid missing from the crack's
+    // opening (3 % of the sealed crack's volume at dx = 0.01).
     const double h     = std::pow(cell->measure(), 1. / dim);
     const double alpha = BiotCouplingMatrix<dim>::biot_coefficient(element);
-    return stabilisation_compliance * alpha * alpha * h * h;
+    return stabilisation_compliance * (1 - element.chi_f) * alpha * alpha * h *
+           h;
   }
 
   template <int dim>

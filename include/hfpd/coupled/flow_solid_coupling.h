@@ -64,8 +64,7 @@ namespace hfpd
       typename DarcyFlow<dim>::StepReport     flow;
       typename QuasiStaticSolver<dim>::Report solid; // summed over iterations
       unsigned int                            coupling_iterations = 0;
-      unsigned int factorisations  = 0; // 'monolithic': of the u-p system
-      double       pressure_change = 0;
+      double                                  pressure_change     = 0;
     };
 
     /// Steps 1 and 2 from @p time to @p time + @p dt. Throws NumericalError

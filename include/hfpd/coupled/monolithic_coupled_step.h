@@ -37,8 +37,9 @@
 // permeability or the bonds changed, the old factors solve the new system
 // as a chord iteration (each solve a step of the fixed-point iteration
 // x += J_old^{-1} r(x), r from the current matrices), and they are rebuilt
-// once a solve cuts the residual by less than 'reuse_reduction' (or when a
-// stale set reaches the iteration limit).
+// once a solve cuts the residual by less than 'reuse_reduction' (that solve
+// is undone) or contracts too slowly to reach the tolerance within 'Solid/
+// Maximum Newton iterations'.
 #ifndef hfpd_monolithic_coupled_step_h
 #define hfpd_monolithic_coupled_step_h
 
