@@ -54,10 +54,7 @@ namespace hfpd
                                       const double       reduction,
                                       const bool         breaking)
   {
-    solid.set_pore_pressure(flow.pressure(),
-                            QuasiStaticSolver<dim>::BiotCoefficients::rock(
-                              prm.material.biot_coefficient,
-                              prm.solid.broken_bond_pressure));
+    solid.set_pore_pressure(flow.pressure(), solid.rock_biot_coefficients());
     const auto r = breaking ?
                      solid.solve(step, time) :
                      solid.solve_without_breaking(step, time, reduction);

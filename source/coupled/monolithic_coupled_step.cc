@@ -26,9 +26,7 @@ namespace hfpd
                     PorePressureForce::finite_element)
     , pore_force_coefficients(
         fe_pore_force ? QuasiStaticSolver<dim>::BiotCoefficients::none() :
-                        QuasiStaticSolver<dim>::BiotCoefficients::rock(
-                          prm.material.biot_coefficient,
-                          prm.solid.broken_bond_pressure))
+                        solid.rock_biot_coefficients())
     , direct(solid.peridynamic_solid().communicator(),
              fe_pore_force ? SparseDirectMumps::Symmetry::symmetric_indefinite :
                              SparseDirectMumps::Symmetry::general)

@@ -107,8 +107,7 @@ namespace hfpd
                                  "solid (equilibrium and breaking)");
             fields->quasi_static->set_pore_pressure(
               fields->flow.pressure(),
-              QuasiStaticSolver<dim>::BiotCoefficients::rock(
-                prm.material.biot_coefficient, prm.solid.broken_bond_pressure));
+              fields->quasi_static->rock_biot_coefficients());
             solid = fields->quasi_static->solve(step, time + dt);
           }
         result.bonds_broken   = solid.bonds_broken;

@@ -6,14 +6,11 @@
 // p = -2 alpha eps/S everywhere, with either pore-pressure force (the
 // interior sees a uniform p, which neither pushes). Printed: p at the
 // centre over that value, and the sign.
-#include <deal.II/distributed/tria.h>
-
 #include <hfpd/coupled/monolithic_coupled_step.h>
-#include <hfpd/coupling/damage_permeability_coupling.h>
-#include <hfpd/flow/darcy_flow.h>
 #include <hfpd/peridynamics/peridynamic_solid.h>
 #include <hfpd/point_evaluator.h>
 
+#include "../flow_setup.h"
 #include "../tests.h"
 
 using namespace dealii;
@@ -21,19 +18,14 @@ using namespace dealii;
 double
 centre_pressure(const std::string &text, const double dt)
 {
-  const hfpd::Parameters                 &prm = parameters_from(text);
-  hfpd::Scene<2>                          scene(prm);
-  parallel::distributed::Triangulation<2> tria(MPI_COMM_WORLD);
-  scene.create_mesh(tria);
-  hfpd::DarcyFlow<2> flow(scene, prm, tria);
-  flow.setup();
-  hfpd::DamagePermeabilityCoupling<2> coupling(prm);
-  coupling.update(flow.dof_handler(), nullptr);
-  hfpd::PeridynamicSolid<2> solid(scene, flow.dof_handler(), MPI_COMM_WORLD);
+  const hfpd::Parameters   &prm = parameters_from(text);
+  FlowSetup                 f(prm);
+  hfpd::DarcyFlow<2>       &flow = f.flow;
+  hfpd::PeridynamicSolid<2> solid(f.scene, flow.dof_handler(), MPI_COMM_WORLD);
   solid.setup(true);
   hfpd::QuasiStaticSolver<2>     quasi_static(solid, prm);
   hfpd::MonolithicCoupledStep<2> step(flow, quasi_static, prm);
-  step.advance(0., dt, coupling, true, 1);
+  step.advance(0., dt, f.coupling, true, 1);
   hfpd::PointEvaluator<2> centre(flow.dof_handler(), {Point<2>(0.2, 0.2)});
   return centre.evaluate(flow.pressure())[0];
 }

@@ -9,14 +9,11 @@
 // p/P0 at the first 11 nodes of the central axis, the extremes of p/P0
 // over the axis' interior nodes (x >= dx), whether p grows monotonically
 // from the drained face and from where on it equals P0 (within 1e-3).
-#include <deal.II/distributed/tria.h>
-
 #include <hfpd/coupled/monolithic_coupled_step.h>
-#include <hfpd/coupling/damage_permeability_coupling.h>
-#include <hfpd/flow/darcy_flow.h>
 #include <hfpd/peridynamics/peridynamic_solid.h>
 #include <hfpd/point_evaluator.h>
 
+#include "../flow_setup.h"
 #include "../tests.h"
 
 using namespace dealii;
@@ -44,18 +41,13 @@ undrained_axis(const std::string &pore_force, const std::string &stabilisation)
     "\nend\n"
     "subsection Flow\n set Pressure stabilisation = " +
     stabilisation + "\nend\n");
-  hfpd::Scene<2>                          scene(prm);
-  parallel::distributed::Triangulation<2> tria(MPI_COMM_WORLD);
-  scene.create_mesh(tria);
-  hfpd::DarcyFlow<2> flow(scene, prm, tria);
-  flow.setup();
-  hfpd::DamagePermeabilityCoupling<2> coupling(prm);
-  coupling.update(flow.dof_handler(), nullptr);
-  hfpd::PeridynamicSolid<2> solid(scene, flow.dof_handler(), MPI_COMM_WORLD);
+  FlowSetup                 f(prm);
+  hfpd::DarcyFlow<2>       &flow = f.flow;
+  hfpd::PeridynamicSolid<2> solid(f.scene, flow.dof_handler(), MPI_COMM_WORLD);
   solid.setup(true);
   hfpd::QuasiStaticSolver<2>     quasi_static(solid, prm);
   hfpd::MonolithicCoupledStep<2> step(flow, quasi_static, prm);
-  step.advance(0., 0., coupling, true, 0);
+  step.advance(0., 0., f.coupling, true, 0);
   std::vector<Point<2>> axis;
   for (unsigned int i = 0; i <= 50; ++i)
     axis.emplace_back(0.1 * i, 0.5);

@@ -21,10 +21,11 @@
 //   [ K    -G ] [du]   [ r_u ]        G = dF_p/dp (= Q_PD),
 //   [ Q^T   A ] [dp] = [ r_p ],       A = S + theta dt H,
 // with r_u the solid residual (QuasiStaticSolver::residual) and r_p that of
-// the fluid row. Without broken bonds the system is linear and one solve
-// reaches round-off; on a broken bond the pore-pressure force takes the
-// larger end's pressure, and the iteration continues until both residuals
-// are below 'Solid/Residual tolerance' relative to their loads.
+// the fluid row. The iteration continues until both residuals are below
+// 'Solid/Residual tolerance' relative to their loads. For a given set of
+// bonds the system is linear, and one solve with current factors reaches
+// round-off, unless 'Solid/Broken bond pressure = larger end' makes the
+// pore force on broken bonds piecewise linear (max(p_i, p_j)).
 //
 // The unknowns are interleaved per node, (dim + 1) g + c (c < dim the
 // displacement components, c = dim the pressure), so each rank owns one

@@ -95,8 +95,10 @@ namespace hfpd
     /// Derivative of the pore-pressure force of owned node i with respect
     /// to p at the nodes it couples to (i itself, then its neighbours):
     /// @p columns gets the local nodes, @p values dim entries per column,
-    /// dF^p_i/dp_k. On a broken bond the derivative goes to the end with
-    /// the larger p (the force is piecewise linear there).
+    /// dF^p_i/dp_k. On a broken bond the derivative goes to the ends as
+    /// their shares of the crack pressure (crack_share(): with the larger
+    /// end's rule the force is piecewise linear, and this is the
+    /// derivative of the branch at @p p).
     void
     pore_pressure_row(const std::size_t          i,
                       const std::vector<double> &p,

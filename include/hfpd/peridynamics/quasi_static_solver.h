@@ -89,6 +89,16 @@ namespace hfpd
     set_pore_pressure(const std::vector<double> &pressure_owned,
                       const BiotCoefficients    &biot = {});
 
+    /// The PD pore force of the scene's rock: 'Material/Biot coefficient
+    /// alpha' on intact bonds, 1 and 'Solid/Broken bond pressure' on broken
+    /// ones.
+    BiotCoefficients
+    rock_biot_coefficients() const
+    {
+      return BiotCoefficients::rock(prm.material.biot_coefficient,
+                                    prm.solid.broken_bond_pressure);
+    }
+
     /// The pore pressure at the local nodes (halo filled) and the Biot
     /// coefficients, as last set.
     const std::vector<double> &
