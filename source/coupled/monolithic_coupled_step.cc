@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <unordered_map>
 
 namespace hfpd
 {
@@ -22,14 +23,16 @@ namespace hfpd
     , solid(solid)
     , prm(prm)
     , biot(flow.dof_handler())
-    , fe_pore_force(prm.solid.pore_pressure_force ==
-                    PorePressureForce::finite_element)
+    , conjugate_pore_force(prm.solid.pore_pressure_force !=
+                           PorePressureForce::peridynamic)
     , pore_force_coefficients(
-        fe_pore_force ? QuasiStaticSolver<dim>::BiotCoefficients::none() :
-                        solid.rock_biot_coefficients())
+        conjugate_pore_force ?
+          QuasiStaticSolver<dim>::BiotCoefficients::none() :
+          solid.rock_biot_coefficients())
     , direct(solid.peridynamic_solid().communicator(),
-             fe_pore_force ? SparseDirectMumps::Symmetry::symmetric_indefinite :
-                             SparseDirectMumps::Symmetry::general)
+             conjugate_pore_force ?
+               SparseDirectMumps::Symmetry::symmetric_indefinite :
+               SparseDirectMumps::Symmetry::general)
   {
     owned = interleaved_owned(flow.dof_handler().locally_owned_dofs(), dim + 1);
     // A typical diagonal entry of the tangent, as in NewtonAmgSolver.
@@ -81,7 +84,7 @@ namespace hfpd
         const auto g = pd.global_index[i];
         forces.tangent_row(i, columns, blocks, slot);
         pore_columns.clear();
-        if (!fe_pore_force)
+        if (!conjugate_pore_force)
           forces.pore_pressure_row(i,
                                    solid.pore_pressure_field(),
                                    pore_columns,
@@ -106,7 +109,7 @@ namespace hfpd
               jacobian.add(row,
                            block_index(pd.global_index[pore_columns[c]], dim),
                            -pore[dim * c + r] / solid_row_scale);
-            if (fe_pore_force)
+            if (conjugate_pore_force)
               for_each_in_row(
                 Q, dim * g + r, [&](const auto j, const double q) {
                   if (!constraints.is_constrained(j))
@@ -163,6 +166,9 @@ namespace hfpd
   {
     const bool rebuilt =
       flow_step.assemble(time, dt, coupling, properties_changed);
+    if (!biot_assembled && prm.solid.pore_pressure_force ==
+                             PorePressureForce::peridynamic_dilatation)
+      assemble_dilatation_coupling();
     if (!biot_assembled || properties_changed)
       {
         biot.assemble(coupling);
@@ -193,12 +199,50 @@ namespace hfpd
     return report;
   }
 
+  // Q^T's row g is alpha V_i theta_i (OsbForceState::dilatation_row()),
+  // Q's rows those of the PD pore force with the same alpha
+  // (pore_pressure_row()): on intact families each is the other's
+  // transpose, so the 'finite element' path of this class (Q p in the solid
+  // rows, Q^T in the fluid row, LDL^T) solves the PD force's consistent
+  // system. A broken bond carries the crack's pressure instead, which that
+  // dilatation does not see: SceneKind::check() refuses scenes with cracks.
+  template <int dim>
+  void
+  MonolithicCoupledStep<dim>::assemble_dilatation_coupling()
+  {
+    const auto  &pd     = solid.peridynamic_solid();
+    const auto  &forces = solid.force_state();
+    const double alpha  = prm.material.biot_coefficient;
+    std::unordered_map<types::global_dof_index, std::size_t> local;
+    for (std::size_t i = 0; i < pd.n_owned_nodes(); ++i)
+      local[pd.global_index[i]] = i;
+    const auto coefficients =
+      QuasiStaticSolver<dim>::BiotCoefficients::rock(alpha);
+    const std::vector<double> no_pressure(pd.n_local_nodes(), 0.);
+    std::vector<std::int32_t> columns;
+    std::vector<double>       values;
+    biot.assemble_from_rows([&](const types::global_dof_index g, auto &rows) {
+      const std::size_t i = local.at(g);
+      forces.dilatation_row(i, alpha, columns, values);
+      rows.u_columns.clear();
+      for (const auto c : columns)
+        for (unsigned int e = 0; e < dim; ++e)
+          rows.u_columns.push_back(dim * pd.global_index[c] + e);
+      rows.qt_values = values;
+      forces.pore_pressure_row(i, no_pressure, columns, values, coefficients);
+      rows.p_columns.clear();
+      for (const auto c : columns)
+        rows.p_columns.push_back(pd.global_index[c]);
+      rows.q_values = values;
+    });
+  }
+
   template <int dim>
   std::vector<double>
   MonolithicCoupledStep<dim>::pore_force_at_nodes(
     const TrilinosWrappers::MPI::Vector &p)
   {
-    if (!fe_pore_force)
+    if (!conjugate_pore_force)
       return {}; // part of the solid's loads
     const auto                   &pd = solid.peridynamic_solid();
     TrilinosWrappers::MPI::Vector pore_force(biot.displacement_dofs(),
@@ -317,7 +361,7 @@ namespace hfpd
         solid.set_pore_pressure(p_ghosted, pore_force_coefficients);
         const double load_u = solid.update_loads(time + dt);
         double       norm_u = solid.residual(solid.displacement(), r_u);
-        if (fe_pore_force)
+        if (conjugate_pore_force)
           {
             biot.matrix().vmult(pore_force, p);
             double norm2 = 0;

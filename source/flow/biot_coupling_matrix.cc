@@ -26,6 +26,8 @@ namespace hfpd
   BiotCouplingMatrix<dim>::assemble(
     const DamagePermeabilityCoupling<dim> &coupling)
   {
+    if (from_rows)
+      return;
     const auto                          &owned = dofs.locally_owned_dofs();
     const unsigned int                   n = dofs.get_fe().n_dofs_per_cell();
     std::vector<types::global_dof_index> cell_dofs(n), columns(dim * n);
@@ -101,6 +103,48 @@ namespace hfpd
     });
     matrix_qt.compress(VectorOperation::add);
     matrix_q.compress(VectorOperation::add);
+  }
+
+  template <int dim>
+  void
+  BiotCouplingMatrix<dim>::assemble_from_rows(
+    const std::function<void(types::global_dof_index, NodeRows &)> &rows)
+  {
+    const auto                       &owned = dofs.locally_owned_dofs();
+    const auto                        comm  = dofs.get_communicator();
+    std::vector<NodeRows>             all(owned.n_elements());
+    TrilinosWrappers::SparsityPattern pattern(owned, owned_displacement, comm),
+      pattern_q(owned_displacement, owned, comm);
+    for (unsigned int k = 0; k < all.size(); ++k)
+      {
+        const auto g = owned.nth_index_in_set(k);
+        rows(g, all[k]);
+        pattern.add_entries(g,
+                            all[k].u_columns.begin(),
+                            all[k].u_columns.end());
+        for (unsigned int d = 0; d < dim; ++d)
+          pattern_q.add_entries(dim * g + d,
+                                all[k].p_columns.begin(),
+                                all[k].p_columns.end());
+      }
+    pattern.compress();
+    pattern_q.compress();
+    matrix_qt.reinit(pattern);
+    matrix_q.reinit(pattern_q);
+    for (unsigned int k = 0; k < all.size(); ++k)
+      {
+        const auto      g = owned.nth_index_in_set(k);
+        const NodeRows &r = all[k];
+        for (unsigned int c = 0; c < r.u_columns.size(); ++c)
+          matrix_qt.add(g, r.u_columns[c], r.qt_values[c]);
+        for (unsigned int c = 0; c < r.p_columns.size(); ++c)
+          for (unsigned int d = 0; d < dim; ++d)
+            matrix_q.add(dim * g + d, r.p_columns[c], r.q_values[dim * c + d]);
+      }
+    matrix_qt.compress(VectorOperation::add);
+    matrix_q.compress(VectorOperation::add);
+    has_pattern = true;
+    from_rows   = true;
   }
 
   template <int dim>

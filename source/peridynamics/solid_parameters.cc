@@ -92,16 +92,19 @@ namespace hfpd
       prm,
       "Pore pressure force",
       pore_pressure_force,
-      "How the pore pressure loads the skeleton. 'peridynamic': the paper's "
-      "pore-pressure state (Eq. 1.17, d alpha p on all bonds; a broken bond "
-      "carries the crack pressure), needed wherever cracks open. 'finite "
-      "element': Q p, the transpose of the fluid's coupling term (Eq. "
-      "3.1.2), work-conjugate with it; 'consolidation' scenes only. Near "
-      "boundaries the peridynamic force, truncated with the families, is "
-      "not the adjoint of Q: doc/verification.md shows what that costs in "
-      "Ex. 1.",
+      "How the pore pressure loads the skeleton, and how the fluid measures "
+      "the skeleton's volume. 'peridynamic': the paper's pore-pressure "
+      "state (Eq. 1.17, d alpha p on all bonds; a broken bond carries the "
+      "crack pressure), needed wherever cracks open, with the fluid's Q1 "
+      "volume Q^T u (Eq. 3.1.2); near boundaries the force, truncated with "
+      "the families, is not the adjoint of Q^T (doc/verification.md, Ex. "
+      "1). 'finite element': Q p, work-conjugate with Q^T. 'peridynamic "
+      "dilatation': the paper's force, and the fluid's volume alpha V_i "
+      "theta_i from the PD dilatation it is the work-conjugate of. The last "
+      "two in 'consolidation' scenes only (doc/theory.md section 7).",
       SelectionNames<PorePressureForce>{
         {PorePressureForce::peridynamic, "peridynamic"},
+        {PorePressureForce::peridynamic_dilatation, "peridynamic dilatation"},
         {PorePressureForce::finite_element, "finite element"}});
     add_selection(
       prm,

@@ -22,14 +22,26 @@ namespace hfpd
         "is 'fixed', 'roller' or 'displacement', a 'components' side with a "
         "prescribed component or a 'rigid plate' with a prescribed "
         "displacement (otherwise its rigid-body motion is undetermined).");
-    if (prm.solid.pore_pressure_force == PorePressureForce::finite_element &&
+    if (prm.solid.pore_pressure_force != PorePressureForce::peridynamic &&
         !accepts_fe_pore_force())
       throw InputError(
-        "entry 'Solid/Pore pressure force' = finite element is "
-        "available in 'consolidation' scenes only (scene kind '" +
+        std::string("entry 'Solid/Pore pressure force' = ") +
+        (prm.solid.pore_pressure_force == PorePressureForce::finite_element ?
+           "finite element" :
+           "peridynamic dilatation") +
+        " is available in 'consolidation' scenes only (scene kind '" +
         prm.scene.kind +
-        "'): a Q1 pressure cannot push crack faces apart; use "
-        "'peridynamic'.");
+        "'): a Q1 pressure cannot push crack faces apart, and the PD "
+        "dilatation of the intact families does not hold a crack's "
+        "opening; use 'peridynamic'.");
+    if (prm.solid.pore_pressure_force ==
+          PorePressureForce::peridynamic_dilatation &&
+        scene.has_cracks())
+      throw InputError(
+        "entry 'Solid/Pore pressure force' = peridynamic dilatation: the "
+        "scene has cracks, whose broken bonds carry the crack pressure that "
+        "the intact families' dilatation does not hold; use 'peridynamic' "
+        "or 'finite element'.");
     if (scene.has_force_plate() && !accepts_force_plate())
       throw InputError(
         "entry 'Solid boundary conditions/" +

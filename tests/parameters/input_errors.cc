@@ -169,6 +169,32 @@ main(int argc, char **argv)
               " subsection Bottom\n  set Type = roller\n end\n"
               " subsection Top\n  set Type = rigid plate\n"
               "  set Value = 1e5*t\n end\nend\n");
+  try_input(log,
+            "the PD dilatation's volume in a fluid-driven scene",
+            "subsection Scene\n set Kind = fluid driven\nend\n"
+            "subsection Injection\n set Points = 0.5, 0.5\n"
+            " set Rates = 1e-4\nend\n"
+            "subsection Solid\n set Pore pressure force = peridynamic "
+            "dilatation\nend\n"
+            "subsection Solid boundary conditions\n subsection Left\n"
+            "  set Type = fixed\n end\nend\n");
+  try_input(log,
+            "the PD dilatation's volume in a cracked consolidation scene",
+            "subsection Scene\n set Kind = consolidation\nend\n"
+            "subsection Solid\n set Pore pressure force = peridynamic "
+            "dilatation\nend\n"
+            "subsection Cracks\n set Initial cracks = 0.2, 0.505 : 0.8, "
+            "0.505\nend\n"
+            "subsection Solid boundary conditions\n subsection Left\n"
+            "  set Type = fixed\n end\nend\n");
+  try_input(log,
+            "Mandel's check on a box without the plate",
+            "subsection Scene\n set Kind = consolidation\nend\n"
+            "subsection Material\n set Storage model = given\n"
+            " set Storage coefficient s_r = 1e-9\nend\n"
+            "subsection Verification\n set Exact solution = mandel\nend\n"
+            "subsection Solid boundary conditions\n subsection Left\n"
+            "  set Type = fixed\n end\nend\n");
   try_input(
     log,
     "a valid scene",

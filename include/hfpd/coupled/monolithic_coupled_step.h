@@ -15,6 +15,10 @@
 // the coupling is then work-conjugate (Q in both rows), the undrained
 // system [K, -Q; Q^T, S] is well posed, and no boundary effect of the
 // truncated PD families enters the pore force (doc/verification.md, Ex. 1).
+// With 'peridynamic dilatation' the force stays Q_PD and the fluid row
+// measures the skeleton's volume by the PD dilatation, alpha V_i theta_i,
+// whose transpose Q_PD is: work-conjugate again, with the truncated
+// families in both rows.
 //
 // The step is solved for the increments from a trial state (u^n with the
 // new prescribed values, p^n with the new prescribed pressures):
@@ -112,7 +116,7 @@ namespace hfpd
     bool
     is_symmetric() const
     {
-      return fe_pore_force;
+      return conjugate_pore_force;
     }
     long long
     factor_entries() const
@@ -146,6 +150,10 @@ namespace hfpd
                         TrilinosWrappers::MPI::Vector &p,
                         TrilinosWrappers::MPI::Vector &volume,
                         Report                        &report);
+    /// 'Solid/Pore pressure force' = peridynamic dilatation: Q and Q^T
+    /// from the PD families, once.
+    void
+    assemble_dilatation_coupling();
     /// Q p at the owned nodes' components (dim per node) with the finite
     /// element pore force; empty with the PD one (a load of the solid).
     std::vector<double>
@@ -162,9 +170,10 @@ namespace hfpd
     QuasiStaticSolver<dim> &solid;
     const Parameters       &prm;
     BiotCouplingMatrix<dim> biot;
-    /// 'Solid/Pore pressure force' = finite element: Q p instead of the
-    /// PD pore-pressure state.
-    const bool fe_pore_force;
+    /// 'Solid/Pore pressure force' = finite element or peridynamic
+    /// dilatation: Q p, with Q^T in the fluid row, instead of the PD
+    /// pore-pressure state (Q from the PD families with the latter).
+    const bool conjugate_pore_force;
     /// Those of the PD pore force: none with the finite element one.
     const typename QuasiStaticSolver<dim>::BiotCoefficients
              pore_force_coefficients;

@@ -21,6 +21,9 @@
 
 #include <hfpd/coupling/damage_permeability_coupling.h>
 
+#include <functional>
+#include <vector>
+
 namespace hfpd
 {
   using namespace dealii;
@@ -47,6 +50,25 @@ namespace hfpd
     /// the zones seldom), nothing is done.
     void
     assemble(const DamagePermeabilityCoupling<dim> &coupling);
+
+    /// One owned node's rows for assemble_from_rows().
+    struct NodeRows
+    {
+      /// Row g of Q^T: displacement DoFs and their entries.
+      std::vector<types::global_dof_index> u_columns;
+      std::vector<double>                  qt_values;
+      /// Rows dim g + d of Q: pressure DoFs, dim entries per column.
+      std::vector<types::global_dof_index> p_columns;
+      std::vector<double>                  q_values;
+    };
+
+    /// Q^T and Q from the rows that @p rows fills for each owned pressure
+    /// DoF g, in place of the Q1 volume (the 'peridynamic dilatation'
+    /// coupling); the caller makes the two each other's transpose.
+    /// assemble() then leaves them as they are.
+    void
+    assemble_from_rows(
+      const std::function<void(types::global_dof_index, NodeRows &)> &rows);
 
     /// Q^T: owned pressure rows, displacement columns.
     const TrilinosWrappers::SparseMatrix &
@@ -83,6 +105,7 @@ namespace hfpd
     IndexSet                       owned_displacement;
     TrilinosWrappers::SparseMatrix matrix_qt, matrix_q;
     bool                           has_pattern = false;
+    bool                           from_rows   = false;
     // Per active cell: the Biot coefficient Q was last assembled with, and
     // the element matrix without it (computed once: building FEValues for
     // every cell at every step was 16 % of Ex. 5's run time).

@@ -60,7 +60,8 @@ namespace hfpd
   enum class PorePressureForce
   {
     peridynamic,
-    finite_element
+    finite_element,
+    peridynamic_dilatation
   };
 
   struct SolidParameters

@@ -38,8 +38,9 @@ namespace hfpd
     check(const Scene<dim> &scene, const Parameters &prm) const;
 
     /// Whether the kind can apply 'Solid/Pore pressure force' = finite
-    /// element (a Q1 pressure pushes no crack faces apart, so only where
-    /// cracks do not open).
+    /// element or peridynamic dilatation (a Q1 pressure pushes no crack
+    /// faces apart, and the intact families' dilatation holds no crack's
+    /// volume, so only where cracks do not open).
     virtual bool
     accepts_fe_pore_force() const
     {
