@@ -4,11 +4,11 @@
 # into doc/figures/accuracy_cost_EXAMPLE.png (doc/accuracy_cost.md shows
 # them).
 # Finished runs are kept under study-results/ and reused on a re-run.
-# Usage (after scripts/hfpd.sh): bash benchmarks/accuracy_cost.sh ex2 [JOBS]
+# Usage (after scripts/hfpd.sh): bash benchmarks/accuracy_cost.sh ex1|ex2 [JOBS]
 set -euo pipefail
 cd "$(dirname "$0")/.."
 source scripts/ensure_matplotlib.sh
-example=${1:?"which study: ex2"}
+example=${1:?"which study: ex1, ex2"}
 jobs=${2:-1}
 # study NAME SCENE ARGS...: one study into study-results/NAME, its table
 # and plot into doc/.
@@ -48,8 +48,30 @@ case "$example" in
       --set "Time/Time step = 6.06e-6" --set "Time/Theta = 1" \
       --title "Ex. 2: the horizon ratio m (dt = T_d 1e-3, theta = 1)"
     ;;
+  ex1)
+    # Paper Ex. 1 (consolidation, exact solution): dx (m = 3), dt, theta and
+    # the pore-pressure force, against Terzaghi's p/P0 and settlement at
+    # t = 20 ... 100 s (the scene's verdict leaves out the undrained step,
+    # and so does this study). Every step is one direct u-p solve, so
+    # there is no solver tolerance to trade.
+    ex1=(prm/consolidation_1d.prm
+      --set "Verification/Check times = 20, 40, 60, 80, 100"
+      --set "Output/Probe points = "
+      --set "Output/Sample lines = "
+      --set "Output/Sample times = "
+      --set "Output/Write VTU = false"
+      --set "Output/Screen = quiet")
+    study ex1 "${ex1[@]}" \
+      --knob dx "Geometry/Grid spacing dx" 0.1 0.05 0.025 \
+      --knob dt "Time/Time step" 4 2 1 0.5 \
+      --knob theta "Time/Theta" 0.5 1 \
+      --knob force "Solid/Pore pressure force" "finite element" \
+        "peridynamic" "peridynamic dilatation" \
+      --baseline "dx=0.05,dt=1,theta=1,force=finite element" \
+      --title "Ex. 1 (consolidation): worst |p - p_exact|/P0, settlement"
+    ;;
   *)
-    echo "unknown study '$example' (ex2)" >&2
+    echo "unknown study '$example' (ex1, ex2)" >&2
     exit 1
     ;;
 esac

@@ -2,6 +2,7 @@
 #include <hfpd/errors.h>
 #include <hfpd/linear_algebra/interleaved_numbering.h>
 #include <hfpd/linear_algebra/trilinos_row.h>
+#include <hfpd/peridynamics/peridynamic_volume_coupling.h>
 #include <hfpd/timer_section.h>
 
 #include <algorithm>
@@ -199,41 +200,34 @@ namespace hfpd
     return report;
   }
 
-  // Q^T's row g is alpha V_i theta_i (OsbForceState::dilatation_row()),
-  // Q's rows those of the PD pore force with the same alpha
-  // (pore_pressure_row()): on intact families each is the other's
-  // transpose, so the 'finite element' path of this class (Q p in the solid
-  // rows, Q^T in the fluid row, LDL^T) solves the PD force's consistent
-  // system. A broken bond carries the crack's pressure instead, which that
-  // dilatation does not see: SceneKind::check() refuses scenes with cracks.
+  // Q^T's rows are PeridynamicVolumeCoupling's volume rows, Q's its force
+  // rows, each the other's transpose, so the 'finite element' path of this
+  // class (Q p in the solid rows, Q^T in the fluid row, LDL^T) solves the
+  // consistent PD system. A broken bond carries the crack's pressure
+  // instead, which that volume does not see: SceneKind::check() refuses
+  // scenes with cracks.
   template <int dim>
   void
   MonolithicCoupledStep<dim>::assemble_dilatation_coupling()
   {
-    const auto  &pd     = solid.peridynamic_solid();
-    const auto  &forces = solid.force_state();
-    const double alpha  = prm.material.biot_coefficient;
+    const auto                          &pd    = solid.peridynamic_solid();
+    const double                         alpha = prm.material.biot_coefficient;
+    const PeridynamicVolumeCoupling<dim> coupling(pd);
     std::unordered_map<types::global_dof_index, std::size_t> local;
     for (std::size_t i = 0; i < pd.n_owned_nodes(); ++i)
       local[pd.global_index[i]] = i;
-    const auto coefficients =
-      QuasiStaticSolver<dim>::BiotCoefficients::rock(alpha);
-    const std::vector<double> no_pressure(pd.n_local_nodes(), 0.);
     std::vector<std::int32_t> columns;
-    std::vector<double>       values;
     biot.assemble_from_rows([&](const types::global_dof_index g, auto &rows) {
       const std::size_t i = local.at(g);
-      forces.dilatation_row(i, alpha, columns, values);
+      coupling.volume_row(i, alpha, columns, rows.qt_values);
       rows.u_columns.clear();
       for (const auto c : columns)
         for (unsigned int e = 0; e < dim; ++e)
           rows.u_columns.push_back(dim * pd.global_index[c] + e);
-      rows.qt_values = values;
-      forces.pore_pressure_row(i, no_pressure, columns, values, coefficients);
+      coupling.force_row(i, alpha, columns, rows.q_values);
       rows.p_columns.clear();
       for (const auto c : columns)
         rows.p_columns.push_back(pd.global_index[c]);
-      rows.q_values = values;
     });
   }
 

@@ -230,33 +230,6 @@ namespace hfpd
 
   template <int dim>
   void
-  OsbForceState<dim>::dilatation_row(const std::size_t          i,
-                                     const double               alpha,
-                                     std::vector<std::int32_t> &columns,
-                                     std::vector<double>       &values) const
-  {
-    const auto &bonds = solid.families();
-    const auto &x     = solid.position;
-    const auto  n     = bonds.offsets[i + 1] - bonds.offsets[i];
-    columns.assign(1 + n, static_cast<std::int32_t>(i));
-    values.assign(dim * (1 + n), 0.);
-    const double scale = alpha * d * solid.volume[i] / m[i];
-    for (auto k = bonds.offsets[i]; k < bonds.offsets[i + 1]; ++k)
-      {
-        const auto col = 1 + (k - bonds.offsets[i]);
-        columns[col]   = static_cast<std::int32_t>(bonds.neighbour[k]);
-        for (unsigned int e = 0; e < dim; ++e)
-          {
-            const double c = scale * bonds.weighted_volume[k] *
-                             (x[bonds.neighbour[k]][e] - x[i][e]);
-            values[dim * col + e] += c;
-            values[e] -= c;
-          }
-      }
-  }
-
-  template <int dim>
-  void
   OsbForceState<dim>::tangent_pattern(const std::size_t          i,
                                       std::vector<std::int32_t> &columns,
                                       std::vector<std::int32_t> &slot,

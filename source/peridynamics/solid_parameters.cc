@@ -99,9 +99,11 @@ namespace hfpd
       "volume Q^T u (Eq. 3.1.2); near boundaries the force, truncated with "
       "the families, is not the adjoint of Q^T (doc/verification.md, Ex. "
       "1). 'finite element': Q p, work-conjugate with Q^T. 'peridynamic "
-      "dilatation': the paper's force, and the fluid's volume alpha V_i "
-      "theta_i from the PD dilatation it is the work-conjugate of. The last "
-      "two in 'consolidation' scenes only (doc/theory.md section 7).",
+      "dilatation': the fluid's volume alpha V_i theta_i from a PD "
+      "dilatation exact for linear fields (the shape tensor), and the "
+      "force its transpose, the paper's where the families are whole "
+      "(doc/verification.md, Mandel's problem). The last two in "
+      "'consolidation' scenes without cracks (doc/theory.md section 7).",
       SelectionNames<PorePressureForce>{
         {PorePressureForce::peridynamic, "peridynamic"},
         {PorePressureForce::peridynamic_dilatation, "peridynamic dilatation"},

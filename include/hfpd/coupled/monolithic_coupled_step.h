@@ -15,10 +15,11 @@
 // the coupling is then work-conjugate (Q in both rows), the undrained
 // system [K, -Q; Q^T, S] is well posed, and no boundary effect of the
 // truncated PD families enters the pore force (doc/verification.md, Ex. 1).
-// With 'peridynamic dilatation' the force stays Q_PD and the fluid row
-// measures the skeleton's volume by the PD dilatation, alpha V_i theta_i,
-// whose transpose Q_PD is: work-conjugate again, with the truncated
-// families in both rows.
+// With 'peridynamic dilatation' Q and Q^T come from the PD families
+// (PeridynamicVolumeCoupling): the fluid row measures the skeleton's volume
+// by a PD dilatation exact for linear fields, and the force is its
+// transpose, the paper's Q_PD where the families are whole: work-conjugate
+// again.
 //
 // The step is solved for the increments from a trial state (u^n with the
 // new prescribed values, p^n with the new prescribed pressures):

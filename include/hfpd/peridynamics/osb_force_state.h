@@ -106,21 +106,6 @@ namespace hfpd
                       std::vector<double>       &values,
                       const BiotCoefficients    &biot = {}) const;
 
-    /// Row i (owned) of the fluid volume that the skeleton's linearised
-    /// deformation takes up at node i, @p alpha V_i theta_i(u), theta_i =
-    /// (d/m_i) sum_k w_k V_k xi_k . (u_j - u_i) the PD dilatation over all
-    /// bonds: @p columns gets the local nodes (i itself, then its
-    /// neighbours), @p values dim entries per column. Its transpose is the
-    /// intact part of pore_pressure_row() with the coefficient @p alpha: the
-    /// PD pore force is the work-conjugate of this dilatation, so a fluid
-    /// that measures the skeleton's volume by it couples to that force
-    /// symmetrically ('Solid/Pore pressure force = peridynamic dilatation').
-    void
-    dilatation_row(const std::size_t          i,
-                   const double               alpha,
-                   std::vector<std::int32_t> &columns,
-                   std::vector<double>       &values) const;
-
     /// Row i of the tangent K = -dF/du (owned i): the local column nodes
     /// and their dim x dim blocks (row-major), both resized by the call.
     /// Thread-safe with one @p slot vector (n_local_nodes entries of -1)
