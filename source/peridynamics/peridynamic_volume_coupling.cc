@@ -1,6 +1,8 @@
 #include <hfpd/errors.h>
 #include <hfpd/peridynamics/peridynamic_volume_coupling.h>
 
+#include <utility>
+
 namespace hfpd
 {
   template <int dim>
@@ -31,31 +33,49 @@ namespace hfpd
   }
 
   template <int dim>
+  template <typename Pair>
   void
-  PeridynamicVolumeCoupling<dim>::volume_row(const std::size_t          i,
-                                             const double               alpha,
-                                             std::vector<std::int32_t> &columns,
-                                             std::vector<double> &values) const
+  PeridynamicVolumeCoupling<dim>::fill_row(const std::size_t          i,
+                                           const double               scale,
+                                           std::vector<std::int32_t> &columns,
+                                           std::vector<double>       &values,
+                                           const Pair &pair) const
   {
     const auto &bonds = solid.families();
     const auto &x     = solid.position;
     const auto  n     = bonds.offsets[i + 1] - bonds.offsets[i];
     columns.assign(1 + n, static_cast<std::int32_t>(i));
     values.assign(dim * (1 + n), 0.);
-    const double scale = alpha * solid.volume[i];
     for (auto k = bonds.offsets[i]; k < bonds.offsets[i + 1]; ++k)
       {
-        const auto col = 1 + (k - bonds.offsets[i]);
-        columns[col]   = static_cast<std::int32_t>(bonds.neighbour[k]);
-        const Tensor<1, dim> g =
-          inverse_shape[i] * (x[bonds.neighbour[k]] - x[i]);
+        const std::size_t j     = bonds.neighbour[k];
+        const auto        col   = 1 + (k - bonds.offsets[i]);
+        columns[col]            = static_cast<std::int32_t>(j);
+        const auto [on_i, on_j] = pair(j, x[j] - x[i]);
+        const double w_V        = scale * bonds.weighted_volume[k];
         for (unsigned int e = 0; e < dim; ++e)
           {
-            const double v = scale * bonds.weighted_volume[k] * g[e];
-            values[dim * col + e] += v;
-            values[e] -= v;
+            values[e] += w_V * on_i[e];
+            values[dim * col + e] += w_V * on_j[e];
           }
       }
+  }
+
+  template <int dim>
+  void
+  PeridynamicVolumeCoupling<dim>::volume_row(const std::size_t          i,
+                                             const double               alpha,
+                                             std::vector<std::int32_t> &columns,
+                                             std::vector<double> &values) const
+  {
+    fill_row(i,
+             alpha * solid.volume[i],
+             columns,
+             values,
+             [&](const std::size_t, const Tensor<1, dim> &xi) {
+               const Tensor<1, dim> g = inverse_shape[i] * xi;
+               return std::make_pair(-g, g);
+             });
   }
 
   // Bond k of i couples i's row to p_i through K_i^{-1} and to p_j through
@@ -68,26 +88,14 @@ namespace hfpd
                                             std::vector<std::int32_t> &columns,
                                             std::vector<double> &values) const
   {
-    const auto &bonds = solid.families();
-    const auto &x     = solid.position;
-    const auto  n     = bonds.offsets[i + 1] - bonds.offsets[i];
-    columns.assign(1 + n, static_cast<std::int32_t>(i));
-    values.assign(dim * (1 + n), 0.);
-    const double scale = -alpha * solid.volume[i];
-    for (auto k = bonds.offsets[i]; k < bonds.offsets[i + 1]; ++k)
-      {
-        const std::size_t j       = bonds.neighbour[k];
-        const auto        col     = 1 + (k - bonds.offsets[i]);
-        columns[col]              = static_cast<std::int32_t>(j);
-        const Tensor<1, dim> xi   = x[j] - x[i];
-        const Tensor<1, dim> on_i = inverse_shape[i] * xi,
-                             on_j = inverse_shape[j] * xi;
-        for (unsigned int e = 0; e < dim; ++e)
-          {
-            values[e] += scale * bonds.weighted_volume[k] * on_i[e];
-            values[dim * col + e] += scale * bonds.weighted_volume[k] * on_j[e];
-          }
-      }
+    fill_row(i,
+             -alpha * solid.volume[i],
+             columns,
+             values,
+             [&](const std::size_t j, const Tensor<1, dim> &xi) {
+               return std::make_pair(Tensor<1, dim>(inverse_shape[i] * xi),
+                                     Tensor<1, dim>(inverse_shape[j] * xi));
+             });
   }
 
   template class PeridynamicVolumeCoupling<2>;

@@ -7,16 +7,12 @@
 // 0), impermeable, and Right free and drained (p = 0). The check compares
 // p/p_0 along the mid-height line y = b/2 at x/a = 0, 0.2, ..., 0.8 and the
 // plate's approach U against b eps_yy(t), at each 'Check times' (t = 0 is
-// the undrained step). Its verdict takes the points at least 2 delta from
-// every side: within a horizon of a side the PD families are truncated
-// (also at the rollers, which are planes of symmetry for a continuum but
-// not for the PD families), and the PD skeleton there is not in the state
-// of the exact solution. This is the scene on which the three 'Solid/Pore
-// pressure force' forms are compared next to a free, drained side.
-#include <hfpd/errors.h>
-#include <hfpd/point_evaluator.h>
-#include <hfpd/verification/exact_solution_check.h>
+// the undrained step); its verdict takes the points 2 delta from every
+// side (PointPressureCheck). This is the scene on which the three
+// 'Solid/Pore pressure force' forms are compared next to a free, drained
+// side.
 #include <hfpd/verification/mandel_solution.h>
+#include <hfpd/verification/point_pressure_check.h>
 
 #include <algorithm>
 #include <cmath>
@@ -28,11 +24,11 @@ namespace hfpd
   namespace
   {
     template <int dim>
-    class MandelCheck : public ExactSolutionCheck<dim>
+    class MandelCheck : public PointPressureCheck<dim>
     {
     public:
       MandelCheck(const Scene<dim> &scene, const Parameters &prm)
-        : prm(prm)
+        : PointPressureCheck<dim>(scene, prm)
         , a(scene.upper_right[0] - scene.lower_left[0])
         , b(scene.upper_right[1] - scene.lower_left[1])
       {
@@ -80,35 +76,14 @@ namespace hfpd
                                            m.permeability / m.fluid_viscosity,
                                            a,
                                            force);
-        const double margin = 2 * scene.horizon * (1 - 1e-12);
         for (const double s : {0., 0.2, 0.4, 0.6, 0.8})
           {
             Point<dim> x;
             x[0] = scene.lower_left[0] + s * a;
             x[1] = scene.lower_left[1] + 0.5 * b;
-            points.push_back(x);
-            compared.push_back(s * a >= margin && (1 - s) * a >= margin &&
-                               0.5 * b >= margin);
+            this->add_point(x);
           }
-        if (std::none_of(compared.begin(), compared.end(), [](bool c) {
-              return c;
-            }))
-          throw InputError(name + ": no point of the line y = b/2 lies 2 "
-                                  "delta from every side; enlarge the box.");
-      }
-
-      void
-      setup(const SceneFields<dim> &f) override
-      {
-        fields = &f;
-        evaluator =
-          std::make_unique<PointEvaluator<dim>>(f.flow.dof_handler(), points);
-      }
-
-      std::vector<double>
-      stop_times() const override
-      {
-        return prm.verification.check_times;
+        this->require_compared_point(name, "the line y = b/2");
       }
 
       void
@@ -117,15 +92,17 @@ namespace hfpd
                  const StepResult<dim> &,
                  CsvFile &csv) override
       {
-        if (!time.is_at_any(prm.verification.check_times))
+        if (!this->due(time))
           return;
-        const double t  = time.current();
-        const double p0 = exact->initial_pressure();
+        const auto  &points = this->points;
+        const auto  &fields = *this->fields;
+        const double t      = time.current();
+        const double p0     = exact->initial_pressure();
         Check        check{t, {}, {}, 0, 0};
-        const auto   p = evaluator->evaluate(fields->flow.pressure());
+        const auto   p = this->pressure_at_points();
         for (unsigned int k = 0; k < points.size(); ++k)
           {
-            const double x = points[k][0] - fields->scene.lower_left[0];
+            const double x = points[k][0] - fields.scene.lower_left[0];
             check.computed.push_back(p[k] / p0);
             check.reference.push_back(exact->pressure(x, t) / p0);
             csv.row("p/p0",
@@ -138,11 +115,11 @@ namespace hfpd
           }
         // The approach, relative to the undrained one of the exact solution.
         const double undrained = -exact->vertical_strain(0) * b;
-        check.approach = fields->quasi_static->plate_displacement() / undrained;
+        check.approach = fields.quasi_static->plate_displacement() / undrained;
         check.approach_reference = -exact->vertical_strain(t) * b / undrained;
         csv.row("U/U_0",
-                {fields->scene.lower_left[0] + 0.5 * a,
-                 fields->scene.upper_right[1],
+                {fields.scene.lower_left[0] + 0.5 * a,
+                 fields.scene.upper_right[1],
                  t,
                  check.approach,
                  check.approach_reference,
@@ -153,7 +130,9 @@ namespace hfpd
       void
       print_summary(ConditionalOStream &out) const override
       {
-        const double tolerance = prm.verification.tolerance;
+        const auto  &points    = this->points;
+        const auto  &compared  = this->compared;
+        const double tolerance = this->prm.verification.tolerance;
         out << std::setprecision(6)
             << "Verification: Mandel's problem, p_0 = F B (1 + nu_u)/(3a) = "
             << exact->initial_pressure()
@@ -204,15 +183,10 @@ namespace hfpd
         std::vector<double> computed, reference;
         double              approach, approach_reference;
       };
-      const Parameters                    &prm;
-      const double                         a, b;
-      double                               force = 0;
-      std::unique_ptr<MandelSolution>      exact;
-      const SceneFields<dim>              *fields = nullptr;
-      std::vector<Point<dim>>              points;
-      std::vector<bool>                    compared; // 2 delta inside
-      std::unique_ptr<PointEvaluator<dim>> evaluator;
-      std::vector<Check>                   checks;
+      const double                    a, b;
+      double                          force = 0;
+      std::unique_ptr<MandelSolution> exact;
+      std::vector<Check>              checks;
     };
   } // namespace
 

@@ -7,7 +7,27 @@ namespace hfpd
   namespace
   {
     constexpr double pi = 3.14159265358979323846;
-  }
+
+    // sum_n term(alpha_n) exp(-alpha_n^2 c t/a^2), until the factor is
+    // below round-off.
+    template <typename Term>
+    double
+    series(const std::vector<double> &roots,
+           const double               rate, // c/a^2
+           const double               t,
+           const Term                &term)
+    {
+      double sum = 0;
+      for (const double r : roots)
+        {
+          const double decay = std::exp(-r * r * rate * t);
+          if (decay < 1e-18)
+            break;
+          sum += term(r, std::sin(r), std::cos(r)) * decay;
+        }
+      return sum;
+    }
+  } // namespace
 
   MandelSolution::MandelSolution(const double E,
                                  const double nu,
@@ -53,16 +73,13 @@ namespace hfpd
   {
     if (t <= 0)
       return x < a ? p0 : 0.;
-    double sum = 0;
-    for (const double r : roots)
-      {
-        const double decay = std::exp(-r * r * c * t / (a * a));
-        if (decay < 1e-18)
-          break;
-        const double s = std::sin(r), co = std::cos(r);
-        sum += s / (r - s * co) * (std::cos(r * x / a) - co) * decay;
-      }
-    return 2 * p0 * sum;
+    return 2 * p0 *
+           series(roots,
+                  c / (a * a),
+                  t,
+                  [&](const double r, const double s, const double co) {
+                    return s / (r - s * co) * (std::cos(r * x / a) - co);
+                  });
   }
 
   double
@@ -70,15 +87,13 @@ namespace hfpd
   {
     if (t <= 0)
       return -F * (1 - nu_u) / (2 * G * a);
-    double sum = 0;
-    for (const double r : roots)
-      {
-        const double decay = std::exp(-r * r * c * t / (a * a));
-        if (decay < 1e-18)
-          break;
-        const double s = std::sin(r), co = std::cos(r);
-        sum += s * co / (r - s * co) * decay;
-      }
+    const double sum =
+      series(roots,
+             c / (a * a),
+             t,
+             [](const double r, const double s, const double co) {
+               return s * co / (r - s * co);
+             });
     return -F * (1 - nu) / (2 * G * a) + F * (1 - nu_u) / (G * a) * sum;
   }
 

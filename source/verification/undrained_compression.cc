@@ -20,9 +20,7 @@
 // Later the pressure drains from the loaded sides; at the corner it first
 // rises above p_u (the Mandel-Cryer effect) and then decays to 0.
 #include <hfpd/elastic_moduli.h>
-#include <hfpd/errors.h>
-#include <hfpd/point_evaluator.h>
-#include <hfpd/verification/exact_solution_check.h>
+#include <hfpd/verification/point_pressure_check.h>
 
 #include <algorithm>
 #include <cmath>
@@ -34,11 +32,11 @@ namespace hfpd
   namespace
   {
     template <int dim>
-    class UndrainedCompression : public ExactSolutionCheck<dim>
+    class UndrainedCompression : public PointPressureCheck<dim>
     {
     public:
       UndrainedCompression(const Scene<dim> &scene, const Parameters &prm)
-        : prm(prm)
+        : PointPressureCheck<dim>(scene, prm)
       {
         const auto &m = prm.material;
         if (prm.scene.kind != "consolidation")
@@ -61,38 +59,14 @@ namespace hfpd
         for (const double s : {0., 0.25, 0.5, 0.75})
           {
             Point<dim> x;
-            bool       inside = true;
             for (unsigned int d = 0; d < dim; ++d)
-              {
-                x[d] = scene.lower_left[d] +
-                       s * (scene.upper_right[d] - scene.lower_left[d]);
-                inside = inside && std::min(x[d] - scene.lower_left[d],
-                                            scene.upper_right[d] - x[d]) >=
-                                     2 * scene.horizon * (1 - 1e-12);
-              }
-            points.push_back(x);
-            compared.push_back(inside);
+              x[d] = scene.lower_left[d] +
+                     s * (scene.upper_right[d] - scene.lower_left[d]);
+            this->add_point(x);
           }
-        if (std::none_of(compared.begin(), compared.end(), [](bool b) {
-              return b;
-            }))
-          throw InputError("entry 'Verification/Exact solution' = 'undrained "
-                           "compression': no point of the diagonal lies 2 "
-                           "delta from every side; enlarge the box.");
-      }
-
-      void
-      setup(const SceneFields<dim> &f) override
-      {
-        fields = &f;
-        evaluator =
-          std::make_unique<PointEvaluator<dim>>(f.flow.dof_handler(), points);
-      }
-
-      std::vector<double>
-      stop_times() const override
-      {
-        return prm.verification.check_times;
+        this->require_compared_point(
+          "entry 'Verification/Exact solution' = 'undrained compression'",
+          "the diagonal");
       }
 
       void
@@ -101,11 +75,13 @@ namespace hfpd
                  const StepResult<dim> &,
                  CsvFile &csv) override
       {
-        if (!time.is_at_any(prm.verification.check_times))
+        if (!this->due(time))
           return;
-        const auto &pressure = fields->flow.pressure();
+        const auto &points   = this->points;
+        const auto &fields   = *this->fields;
+        const auto &pressure = fields.flow.pressure();
         Check       check{time.current(), {}, 1e300, -1e300};
-        for (const double p : evaluator->evaluate(pressure))
+        for (const double p : this->pressure_at_points())
           check.ratios.push_back(p / p_u);
         for (unsigned int k = 0; k < points.size(); ++k)
           {
@@ -128,15 +104,17 @@ namespace hfpd
             check.min = std::min(check.min, local[0][k] / p_u);
             check.max = std::max(check.max, local[0][k] / p_u);
           }
-        check.min = Utilities::MPI::min(check.min, fields->comm);
-        check.max = Utilities::MPI::max(check.max, fields->comm);
+        check.min = Utilities::MPI::min(check.min, fields.comm);
+        check.max = Utilities::MPI::max(check.max, fields.comm);
         checks.push_back(check);
       }
 
       void
       print_summary(ConditionalOStream &out) const override
       {
-        const double tolerance = prm.verification.tolerance;
+        const auto  &points    = this->points;
+        const auto  &compared  = this->compared;
+        const double tolerance = this->prm.verification.tolerance;
         out << "Verification: undrained compression, p_u/P = alpha/(alpha^2 "
                "+ K_dr S) = "
             << std::fixed << std::setprecision(6) << p_u / P
@@ -176,13 +154,8 @@ namespace hfpd
         std::vector<double> ratios;
         double              min, max;
       };
-      const Parameters                    &prm;
-      const SceneFields<dim>              *fields = nullptr;
-      double                               P = 0, p_u = 0;
-      std::vector<Point<dim>>              points;
-      std::vector<bool>                    compared; // 2 delta inside
-      std::unique_ptr<PointEvaluator<dim>> evaluator;
-      std::vector<Check>                   checks;
+      double             P = 0, p_u = 0;
+      std::vector<Check> checks;
     };
   } // namespace
 

@@ -34,11 +34,12 @@
 //
 // The unknowns are interleaved per node, (dim + 1) g + c (c < dim the
 // displacement components, c = dim the pressure), so each rank owns one
-// contiguous range. With the finite element pore force the system is
-// symmetric once the fluid rows are scaled by -step_scale (K is the
-// Hessian of the PD energy, and Q appears in both rows); it is factorised
-// as LDL^T by MUMPS (SparseDirectMumps). With the PD pore force (Q_PD is
-// not Q) it is not symmetric, and MUMPS factorises it as LU. Either way
+// contiguous range. With a conjugate pore force (finite element or
+// peridynamic dilatation) the system is symmetric once the fluid rows are
+// scaled by -step_scale (K is the Hessian of the PD energy, and Q appears
+// in both rows); it is factorised as LDL^T by MUMPS (SparseDirectMumps).
+// With the paper's PD pore force (Q_PD is not Q) it is not symmetric, and
+// MUMPS factorises it as LU. Either way
 // the factorisation is kept while dt stays the same: when only the
 // permeability or the bonds changed, the old factors solve the new system
 // as a chord iteration (each solve a step of the fixed-point iteration
@@ -108,7 +109,7 @@ namespace hfpd
             const unsigned int                     step);
 
     /// The size of the u-p system, whether it is factorised as LDL^T
-    /// (the finite element pore force) or LU, and the factors' entries.
+    /// (a conjugate pore force) or LU, and the factors' entries.
     types::global_dof_index
     n_unknowns() const
     {
@@ -155,8 +156,8 @@ namespace hfpd
     /// from the PD families, once.
     void
     assemble_dilatation_coupling();
-    /// Q p at the owned nodes' components (dim per node) with the finite
-    /// element pore force; empty with the PD one (a load of the solid).
+    /// Q p at the owned nodes' components (dim per node) with a conjugate
+    /// pore force; empty with the paper's PD one (a load of the solid).
     std::vector<double>
     pore_force_at_nodes(const TrilinosWrappers::MPI::Vector &p);
     types::global_dof_index
@@ -175,7 +176,7 @@ namespace hfpd
     /// dilatation: Q p, with Q^T in the fluid row, instead of the PD
     /// pore-pressure state (Q from the PD families with the latter).
     const bool conjugate_pore_force;
-    /// Those of the PD pore force: none with the finite element one.
+    /// Those of the PD pore-pressure state: none with a conjugate force.
     const typename QuasiStaticSolver<dim>::BiotCoefficients
              pore_force_coefficients;
     IndexSet owned;

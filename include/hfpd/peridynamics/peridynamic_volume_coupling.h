@@ -53,6 +53,16 @@ namespace hfpd
               std::vector<double>       &values) const;
 
   private:
+    /// Row i with bond k's coefficients of columns i and j, scale w V_k
+    /// times @p pair(j, xi) (two vectors).
+    template <typename Pair>
+    void
+    fill_row(const std::size_t          i,
+             const double               scale,
+             std::vector<std::int32_t> &columns,
+             std::vector<double>       &values,
+             const Pair                &pair) const;
+
     const PeridynamicSolid<dim> &solid;
     std::vector<Tensor<2, dim>>  inverse_shape; // K_i^{-1}
   };
