@@ -167,14 +167,16 @@ namespace hfpd
   {
     const bool rebuilt =
       flow_step.assemble(time, dt, coupling, properties_changed);
-    if (!biot_assembled && prm.solid.pore_pressure_force ==
-                             PorePressureForce::peridynamic_dilatation)
-      assemble_dilatation_coupling();
-    if (!biot_assembled || properties_changed)
+    // The PD families' Q does not depend on the element properties.
+    if (prm.solid.pore_pressure_force ==
+        PorePressureForce::peridynamic_dilatation)
       {
-        biot.assemble(coupling);
-        biot_assembled = true;
+        if (!biot_assembled)
+          assemble_dilatation_coupling();
       }
+    else if (!biot_assembled || properties_changed)
+      biot.assemble(coupling);
+    biot_assembled = true;
     if (dt != jacobian_dt)
       jacobian_current = false;
     else if (rebuilt || properties_changed ||
@@ -188,11 +190,11 @@ namespace hfpd
     TrilinosWrappers::MPI::Vector p(nodes, comm), volume(nodes, comm);
     p = flow_step.old_pressure();
     flow_step.constraints().distribute(p);
-    const std::vector<double> u_old = solid.displacement();
-    Report                    report;
-    iterate(time, dt, step, u_old, p, volume, report);
+    const Step this_step{time, dt, step, solid.displacement()};
+    Report     report;
+    iterate(this_step, p, volume, report);
     if (solid.has_force_plate())
-      balance_force_plate(time, dt, step, u_old, p, volume, report);
+      balance_force_plate(this_step, p, volume, report);
     else if (solid.has_rigid_plate())
       solid.measure_plate_reaction(pore_force_at_nodes(p));
     report.flow = flow_step.complete(p, time, dt, coupling, volume);
@@ -258,15 +260,12 @@ namespace hfpd
   template <int dim>
   void
   MonolithicCoupledStep<dim>::balance_force_plate(
-    const double                   time,
-    const double                   dt,
-    const unsigned int             step,
-    const std::vector<double>     &u_old,
+    const Step                    &step,
     TrilinosWrappers::MPI::Vector &p,
     TrilinosWrappers::MPI::Vector &volume,
     Report                        &report)
   {
-    const double load   = solid.plate_load(time + dt);
+    const double load   = solid.plate_load(step.time + step.dt);
     const double U_a    = solid.plate_displacement();
     const double R_a    = solid.measure_plate_reaction(pore_force_at_nodes(p));
     const double misfit = load - R_a;
@@ -294,11 +293,11 @@ namespace hfpd
     const TrilinosWrappers::MPI::Vector p_a(p);
     const double                        U_b = U_a + misfit / plate_stiffness;
     solid.set_plate_displacement(U_b);
-    iterate(time, dt, step, u_old, p, volume, report);
+    iterate(step, p, volume, report);
     const double R_b = solid.measure_plate_reaction(pore_force_at_nodes(p));
     if (!(std::abs(R_b - R_a) > 0) || !std::isfinite(R_b))
       throw NumericalError(
-        "consolidation, step " + std::to_string(step) +
+        "consolidation, step " + std::to_string(step.number) +
         ": the rigid plate's reaction does not change with its "
         "displacement (nothing holds the body against the plate).");
     plate_stiffness            = (R_b - R_a) / (U_b - U_a);
@@ -309,27 +308,27 @@ namespace hfpd
     p.sadd(lambda, 1 - lambda, p_a);
     solid.set_plate_displacement(U_a + lambda * (U_b - U_a));
     solid.set_free_displacement(u);
-    iterate(time, dt, step, u_old, p, volume, report);
+    iterate(step, p, volume, report);
     solid.measure_plate_reaction(pore_force_at_nodes(p));
   }
 
   template <int dim>
   void
-  MonolithicCoupledStep<dim>::iterate(const double                   time,
-                                      const double                   dt,
-                                      const unsigned int             step,
-                                      const std::vector<double>     &u_old,
+  MonolithicCoupledStep<dim>::iterate(const Step                    &step,
                                       TrilinosWrappers::MPI::Vector &p,
                                       TrilinosWrappers::MPI::Vector &volume,
                                       Report                        &report)
   {
-    const auto &pd          = solid.peridynamic_solid();
-    const auto  comm        = pd.communicator();
-    const auto &nodes       = flow.dof_handler().locally_owned_dofs();
-    const auto &constraints = flow_step.constraints();
-    const auto  where       = [&]() {
+    const double time = step.time, dt = step.dt;
+    const auto  &u_old       = step.u_old;
+    const auto  &pd          = solid.peridynamic_solid();
+    const auto   comm        = pd.communicator();
+    const auto  &nodes       = flow.dof_handler().locally_owned_dofs();
+    const auto  &constraints = flow_step.constraints();
+    const auto   where       = [&]() {
       std::ostringstream s;
-      s << options.name << ", step " << step << ", t = " << time + dt << " s: ";
+      s << options.name << ", step " << step.number << ", t = " << time + dt
+        << " s: ";
       return s.str();
     };
     TrilinosWrappers::MPI::Vector p_ghosted(flow_step.old_pressure());

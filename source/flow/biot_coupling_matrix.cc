@@ -26,8 +26,6 @@ namespace hfpd
   BiotCouplingMatrix<dim>::assemble(
     const DamagePermeabilityCoupling<dim> &coupling)
   {
-    if (from_rows)
-      return;
     const auto                          &owned = dofs.locally_owned_dofs();
     const unsigned int                   n = dofs.get_fe().n_dofs_per_cell();
     std::vector<types::global_dof_index> cell_dofs(n), columns(dim * n);
@@ -144,7 +142,6 @@ namespace hfpd
     matrix_qt.compress(VectorOperation::add);
     matrix_q.compress(VectorOperation::add);
     has_pattern = true;
-    from_rows   = true;
   }
 
   template <int dim>

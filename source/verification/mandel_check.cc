@@ -28,22 +28,17 @@ namespace hfpd
     {
     public:
       MandelCheck(const Scene<dim> &scene, const Parameters &prm)
-        : PointPressureCheck<dim>(scene, prm)
+        : PointPressureCheck<dim>(scene, prm, "mandel")
         , a(scene.upper_right[0] - scene.lower_left[0])
         , b(scene.upper_right[1] - scene.lower_left[1])
       {
-        const auto       &m    = prm.material;
-        const std::string name = "entry 'Verification/Exact solution' = "
-                                 "mandel";
+        const auto        &m    = prm.material;
+        const std::string &name = this->entry;
         if (dim != 2)
           throw InputError(name + " is a plane-strain solution: set "
                                   "'Dimension' = 2.");
-        if (prm.scene.kind != "consolidation")
-          throw InputError(name + " needs 'Scene/Kind' = consolidation.");
-        if (m.storage_model != StorageModel::given ||
-            !(m.storage_coefficient > 0))
-          throw InputError(name + " uses the storage S = 1/M: set 'Material/"
-                                  "Storage model' = given and 'Storage "
+        if (!(m.storage_coefficient > 0))
+          throw InputError(name + " uses M = 1/S: set 'Material/Storage "
                                   "coefficient s_r' > 0.");
         const auto &top = scene.solid_sides[3];
         if (scene.solid_sides[0].type != SolidBoundaryType::roller ||
@@ -83,7 +78,7 @@ namespace hfpd
             x[1] = scene.lower_left[1] + 0.5 * b;
             this->add_point(x);
           }
-        this->require_compared_point(name, "the line y = b/2");
+        this->require_compared_point("the line y = b/2");
       }
 
       void

@@ -36,17 +36,9 @@ namespace hfpd
     {
     public:
       UndrainedCompression(const Scene<dim> &scene, const Parameters &prm)
-        : PointPressureCheck<dim>(scene, prm)
+        : PointPressureCheck<dim>(scene, prm, "'undrained compression'")
       {
         const auto &m = prm.material;
-        if (prm.scene.kind != "consolidation")
-          throw InputError("entry 'Verification/Exact solution' = 'undrained "
-                           "compression' needs 'Scene/Kind' = consolidation.");
-        if (m.storage_model != StorageModel::given)
-          throw InputError("entry 'Verification/Exact solution' = 'undrained "
-                           "compression' uses the storage S of p_u = alpha "
-                           "P/(alpha^2 + K_dr S): set 'Material/Storage "
-                           "model' = given.");
         if (std::none_of(prm.verification.check_times.begin(),
                          prm.verification.check_times.end(),
                          [](const double t) { return t == 0; }))
@@ -64,9 +56,7 @@ namespace hfpd
                      s * (scene.upper_right[d] - scene.lower_left[d]);
             this->add_point(x);
           }
-        this->require_compared_point(
-          "entry 'Verification/Exact solution' = 'undrained compression'",
-          "the diagonal");
+        this->require_compared_point("the diagonal");
       }
 
       void

@@ -132,23 +132,25 @@ namespace hfpd
     /// Assemble and factorise the Jacobian at the current state.
     void
     factorise(const double dt, Report &report);
+    /// What one step's solves share: its start and length, its number (for
+    /// the messages) and the displacement at its start.
+    struct Step
+    {
+      double              time, dt;
+      unsigned int        number;
+      std::vector<double> u_old;
+    };
     /// Solves of the u-p system from the trial state (displacement() with
     /// the prescribed values, @p p) until both residuals hold; @p volume
-    /// gets Q^T (u - @p u_old).
+    /// gets Q^T (u - u_old).
     void
-    iterate(const double                   time,
-            const double                   dt,
-            const unsigned int             step,
-            const std::vector<double>     &u_old,
+    iterate(const Step                    &step,
             TrilinosWrappers::MPI::Vector &p,
             TrilinosWrappers::MPI::Vector &volume,
             Report                        &report);
     /// A force plate: the plate's displacement with R(U) = P(t + dt).
     void
-    balance_force_plate(const double                   time,
-                        const double                   dt,
-                        const unsigned int             step,
-                        const std::vector<double>     &u_old,
+    balance_force_plate(const Step                    &step,
                         TrilinosWrappers::MPI::Vector &p,
                         TrilinosWrappers::MPI::Vector &volume,
                         Report                        &report);

@@ -64,8 +64,8 @@ namespace hfpd
 
     /// Q^T and Q from the rows that @p rows fills for each owned pressure
     /// DoF g, in place of the Q1 volume (the 'peridynamic dilatation'
-    /// coupling); the caller makes the two each other's transpose.
-    /// assemble() then leaves them as they are.
+    /// coupling); the caller makes the two each other's transpose, and
+    /// does not call assemble() as well.
     void
     assemble_from_rows(
       const std::function<void(types::global_dof_index, NodeRows &)> &rows);
@@ -105,7 +105,6 @@ namespace hfpd
     IndexSet                       owned_displacement;
     TrilinosWrappers::SparseMatrix matrix_qt, matrix_q;
     bool                           has_pattern = false;
-    bool                           from_rows   = false;
     // Per active cell: the Biot coefficient Q was last assembled with, and
     // the element matrix without it (computed once: building FEValues for
     // every cell at every step was 16 % of Ex. 5's run time).

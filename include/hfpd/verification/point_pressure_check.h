@@ -38,10 +38,23 @@ namespace hfpd
     }
 
   protected:
-    PointPressureCheck(const Scene<dim> &scene, const Parameters &prm)
+    /// @p name: the check's 'Verification/Exact solution' as the messages
+    /// quote it. Both checks
+    /// compare a consolidation scene whose storage S enters their exact
+    /// solution; throws InputError otherwise.
+    PointPressureCheck(const Scene<dim>  &scene,
+                       const Parameters  &prm,
+                       const std::string &name)
       : prm(prm)
       , scene(scene)
-    {}
+      , entry("entry 'Verification/Exact solution' = " + name)
+    {
+      if (prm.scene.kind != "consolidation")
+        throw InputError(entry + " needs 'Scene/Kind' = consolidation.");
+      if (prm.material.storage_model != StorageModel::given)
+        throw InputError(entry + " uses the storage coefficient S: set "
+                                 "'Material/Storage model' = given.");
+    }
 
     /// Add the point @p x; it counts when it lies 2 delta from every side.
     void
@@ -56,16 +69,15 @@ namespace hfpd
       compared.push_back(inside);
     }
 
-    /// Throws InputError when no point counts; @p where names the check and
-    /// its points ("entry ... : no point of WHERE lies ...").
+    /// Throws InputError when no point counts; @p where names the points
+    /// ("no point of WHERE lies ...").
     void
-    require_compared_point(const std::string &check,
-                           const std::string &where) const
+    require_compared_point(const std::string &where) const
     {
       if (std::none_of(compared.begin(), compared.end(), [](bool c) {
             return c;
           }))
-        throw InputError(check + ": no point of " + where +
+        throw InputError(entry + ": no point of " + where +
                          " lies 2 delta from every side; enlarge the box.");
     }
 
@@ -83,8 +95,10 @@ namespace hfpd
       return evaluator->evaluate(fields->flow.pressure());
     }
 
-    const Parameters       &prm;
-    const Scene<dim>       &scene;
+    const Parameters &prm;
+    const Scene<dim> &scene;
+    /// "entry 'Verification/Exact solution' = NAME", for the messages.
+    const std::string       entry;
     const SceneFields<dim> *fields = nullptr;
     std::vector<Point<dim>> points;
     std::vector<bool>       compared; // 2 delta from every side
