@@ -49,9 +49,12 @@ run() {
 for k in 1e-20 1e-18 1e-16 1e-14 1e-12 1e-10; do
   run "tight_k$k" "${tight[@]}" --set "Material/Permeability k_r = $k"
 done
-for a in 0 0.5; do
-  run "tight_alpha$a" "${tight[@]}" --set "Material/Biot coefficient alpha = $a"
-done
+# Biot's storage is negative for alpha_r < n_r = 0.4 (the input check
+# refuses it): a matrix that does not couple stores n_r/K_w.
+run "tight_alpha0" "${tight[@]}" --set "Material/Biot coefficient alpha = 0" \
+  --set "Material/Storage model = given" \
+  --set "Material/Storage coefficient s_r = 4e-9"
+run "tight_alpha0.5" "${tight[@]}" --set "Material/Biot coefficient alpha = 0.5"
 for dt in 1e-9 1e-6 1e-3 1e-1; do
   run "ex5_dt$dt" "${ex5[@]}" --set "Time/Time step = $dt" \
     --set "Time/End time = $(python3 -c "print(5*$dt)")"

@@ -21,11 +21,18 @@ for c in "${cases[@]}"; do
   k=${c%%:*}
   alpha=${c##*:}
   dir=$out/k${k}_alpha$alpha
+  # Biot's storage is negative for alpha_r < n_r = 0.4 (the input check
+  # refuses it): a matrix that does not couple stores n_r/K_w.
+  storage=()
+  if [ "$alpha" = 0 ]; then
+    storage=(--set "Material/Storage model = given"
+      --set "Material/Storage coefficient s_r = 4e-9")
+  fi
   start=$(date +%s)
   status=0
   mpirun -np 2 "$hfpd" prm/tight_rock.prm \
     --set "Material/Permeability k_r = $k" \
-    --set "Material/Biot coefficient alpha = $alpha" \
+    --set "Material/Biot coefficient alpha = $alpha" "${storage[@]}" \
     --set "Output/Write VTU = false" --set "Output/Sample times = " \
     --set "Scene/Output directory = $dir" > "$dir.log" 2>&1 || status=$?
   wall=$(($(date +%s) - start))

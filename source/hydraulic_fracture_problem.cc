@@ -294,8 +294,14 @@ namespace hfpd
           << flow.dof_handler().n_dofs() << " pressure DoFs on "
           << Utilities::MPI::n_mpi_processes(comm) << " rank(s)";
     if (solid)
-      pcout << ", " << flow.dof_handler().n_dofs() << " PD nodes with "
-            << solid->n_global_bonds() << " bonds";
+      {
+        const auto n_pd = solid->n_global_peridynamic_nodes();
+        pcout << ", " << n_pd << " PD nodes";
+        if (n_pd < flow.dof_handler().n_dofs())
+          pcout << " and " << flow.dof_handler().n_dofs() - n_pd
+                << " finite element vertices";
+        pcout << " with " << solid->n_global_bonds() << " bonds";
+      }
     pcout << "; output in " << output->directory() << "/" << std::endl;
   }
 

@@ -171,6 +171,8 @@ namespace hfpd
     natural_cracks =
       parse_cracks(prm.cracks.natural_cracks, "Cracks/Natural cracks");
 
+    parse_pd_zone(prm.peridynamics.pd_zone);
+
     for (unsigned int s = 0; s < 2 * dim; ++s)
       {
         const auto       &side  = prm.flow_boundary.sides[s];
@@ -413,6 +415,86 @@ namespace hfpd
     GridGenerator::subdivided_hyper_rectangle(
       tria, coarse, lower_left, upper_right, /*colorize=*/true);
     tria.refine_global(refinements);
+  }
+
+  template <int dim>
+  bool
+  Scene<dim>::is_peridynamic(const Point<dim> &p) const
+  {
+    if (pd_zone.empty())
+      return true;
+    const double tolerance = 1e-8 * dx;
+    for (const auto &[low, high] : pd_zone)
+      {
+        bool inside = true;
+        for (unsigned int d = 0; d < dim; ++d)
+          inside =
+            inside && p[d] >= low[d] - tolerance && p[d] <= high[d] + tolerance;
+        if (inside)
+          return true;
+      }
+    return false;
+  }
+
+  template <int dim>
+  void
+  Scene<dim>::parse_pd_zone(const std::string &text)
+  {
+    const std::string entry = "Peridynamics/PD zone";
+    for (const auto &box : split(text, ';'))
+      {
+        const auto corners = split(box, ':');
+        if (corners.size() != 2)
+          throw InputError("entry '" + entry + "': '" + box +
+                           "' is not a box 'x1, y1 : x2, y2' (two opposite "
+                           "corners; three coordinates each in 3D).");
+        Point<dim> a = parse_point<dim>(corners[0], entry),
+                   b = parse_point<dim>(corners[1], entry), low, high;
+        for (unsigned int d = 0; d < dim; ++d)
+          {
+            low[d]  = std::min(a[d], b[d]);
+            high[d] = std::max(a[d], b[d]);
+            // Every family member of a PD node needs its own whole family
+            // for its dilatation: a zone thinner than 2 delta is all edge.
+            if (high[d] - low[d] < 2 * horizon * (1 - 1e-10))
+              throw InputError(
+                "entry '" + entry + "': box '" + box + "' is " +
+                to_string(high[d] - low[d]) + " m wide in " +
+                std::string(1, "xyz"[d]) +
+                ", less than 2 delta = " + to_string(2 * horizon) + " m.");
+          }
+        if (!contains(low) || !contains(high))
+          throw InputError("entry '" + entry + "': box '" + box +
+                           "' leaves the domain.");
+        pd_zone.emplace_back(low, high);
+      }
+    // Only bonds between PD nodes break, and a crack cuts every bond across
+    // it: so the nodes within delta of a crack must be PD ones, in one box.
+    for (const auto *cracks : {&initial_cracks, &natural_cracks})
+      for (const auto &crack : *cracks)
+        {
+          if (pd_zone.empty())
+            break;
+          bool held = false;
+          for (const auto &[low, high] : pd_zone)
+            {
+              bool inside = true;
+              for (const Point<2> &e : {crack.a, crack.b})
+                for (unsigned int d = 0; d < 2; ++d)
+                  inside = inside && e[d] - horizon >= low[d] - 1e-8 * dx &&
+                           e[d] + horizon <= high[d] + 1e-8 * dx;
+              held = held || inside;
+            }
+          if (!held)
+            throw InputError(
+              "entry '" + entry + "': the " +
+              (cracks == &initial_cracks ? "initial" : "natural") +
+              " crack from (" + to_string(crack.a[0]) + ", " +
+              to_string(crack.a[1]) + ") to (" + to_string(crack.b[0]) + ", " +
+              to_string(crack.b[1]) +
+              ") is not inside one box with a horizon (" + to_string(horizon) +
+              " m) to spare on every side: its bonds must be PD ones.");
+        }
   }
 
   template class Scene<2>;

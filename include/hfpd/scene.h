@@ -46,6 +46,18 @@ namespace hfpd
     bool
     solid_is_anchored() const;
 
+    /// Whether the solid is PD at @p p: inside a box of 'Peridynamics/PD
+    /// zone', or anywhere when it names none.
+    bool
+    is_peridynamic(const Point<dim> &p) const;
+
+    /// Whether some vertices are finite element ones (a hybrid solid).
+    bool
+    is_hybrid() const
+    {
+      return !pd_zone.empty();
+    }
+
     bool
     has_cracks() const
     {
@@ -102,11 +114,13 @@ namespace hfpd
     double family_radius;
     /// Whether neighbour volumes are scaled by their cell's fraction
     /// inside the horizon ball.
-    bool                           partial_volumes = false;
-    std::vector<LineSegment>       initial_cracks;
-    std::vector<LineSegment>       natural_cracks;
-    std::array<FlowSide, 2 * dim>  flow_sides;
-    std::array<SolidSide, 2 * dim> solid_sides;
+    bool partial_volumes = false;
+    /// The boxes of 'Peridynamics/PD zone' (empty: PD everywhere).
+    std::vector<std::pair<Point<dim>, Point<dim>>> pd_zone;
+    std::vector<LineSegment>                       initial_cracks;
+    std::vector<LineSegment>                       natural_cracks;
+    std::array<FlowSide, 2 * dim>                  flow_sides;
+    std::array<SolidSide, 2 * dim>                 solid_sides;
     /// Displacement conditions act on the nodes within this distance of
     /// their side (0: the boundary nodes).
     double solid_layer_thickness = 0;
@@ -133,6 +147,11 @@ namespace hfpd
     std::vector<SampleLine>            sample_lines;
 
   private:
+    /// Parse and check 'Peridynamics/PD zone' against the box, the horizon
+    /// and the cracks (which must be parsed first).
+    void
+    parse_pd_zone(const std::string &text);
+
     /// The per-component entries of side @p s, 'components' (@p entry
     /// names its Value).
     void

@@ -1,6 +1,8 @@
 #include <hfpd/coupling/damage_permeability_coupling.h>
 #include <hfpd/errors.h>
 
+#include <sstream>
+
 namespace hfpd
 {
   template <int dim>
@@ -25,6 +27,25 @@ namespace hfpd
         const double K = m.youngs_modulus / (3. * (1. - 2. * m.poissons_ratio));
         storage        = (alpha - m.porosity) * (1. - alpha) / K +
                   m.porosity / m.fluid_bulk_modulus;
+        // A negative 1/M makes the pressure equation a backward diffusion:
+        // it blows up wherever the rock is permeable. It means alpha < n
+        // with grains softer than the Voigt bound K <= (1 - n) K_s allows.
+        if (storage < 0)
+          {
+            std::ostringstream msg;
+            msg << "entries 'Material/Biot coefficient alpha' = " << alpha
+                << " and 'Material/Porosity n_r' = " << m.porosity
+                << " with 'Storage model' = biot give a negative storage "
+                   "1/M = (alpha - n)(1 - alpha)/K + n/K_w = "
+                << storage
+                << " 1/Pa: the grain modulus K_s = K/(1 - alpha) lies "
+                   "below the skeleton's bound K/(1 - n), so Biot's storage "
+                   "does not apply. Give alpha >= n_r, or 'Storage model' = "
+                   "given with 'Storage coefficient s_r' >= 0 (n_r/K_w = "
+                << m.porosity / m.fluid_bulk_modulus
+                << " for a matrix that does not couple).";
+            throw InputError(msg.str());
+          }
       }
     if (m.permeability == 0 && storage == 0)
       throw InputError(

@@ -2,6 +2,7 @@
 #include <deal.II/base/thread_local_storage.h>
 #include <deal.II/lac/solver_cg.h>
 #include <deal.II/lac/solver_control.h>
+#include <deal.II/lac/solver_gmres.h>
 #include <deal.II/lac/trilinos_sparsity_pattern.h>
 
 #include <hfpd/errors.h>
@@ -311,14 +312,29 @@ namespace hfpd
         // Epetra does not cache) and sets itself up at every solve. On the
         // short inexact solves of Ex. 5 at the paper's resolution the
         // solid's CG time fell from 28.7 s to 16.0 s (30 steps, 2 ranks).
-        SolverCG<TrilinosWrappers::MPI::Vector> cg(control);
+        // A hybrid solid's spliced tangent is not symmetric: GMRES,
+        // preconditioned from the right so that it measures the true
+        // residual.
+        const auto linear_solve = [&](const auto &K) {
+          if (solid.has_finite_element_nodes())
+            SolverGMRES<TrilinosWrappers::MPI::Vector>(
+              control,
+              typename SolverGMRES<
+                TrilinosWrappers::MPI::Vector>::AdditionalData(100, true))
+              .solve(K, increment, rhs, *amg);
+          else
+            SolverCG<TrilinosWrappers::MPI::Vector>(control).solve(K,
+                                                                   increment,
+                                                                   rhs,
+                                                                   *amg);
+        };
         try
           {
             const auto scope = section(problem.timer(), "solid: CG");
             if (matrix_free)
-              cg.solve(*tangent, increment, rhs, *amg);
+              linear_solve(*tangent);
             else
-              cg.solve(matrix, increment, rhs, *amg);
+              linear_solve(matrix);
           }
         catch (const std::exception &)
           {

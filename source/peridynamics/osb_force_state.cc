@@ -41,6 +41,8 @@ namespace hfpd
           const double length = solid.bond_length(i, k);
           m[i] += bonds.weighted_volume[k] * length * length;
         }
+    if (solid.has_finite_element_nodes())
+      fe_rows = std::make_shared<FiniteElementRows<dim>>(solid, E, nu);
     inv_m.resize(m.size());
     for (std::size_t i = 0; i < m.size(); ++i)
       inv_m[i] = m[i] > 0 ? 1. / m[i] : 0.;
@@ -118,6 +120,8 @@ namespace hfpd
       [&](const std::size_t begin, const std::size_t end) {
         for (std::size_t i = begin; i < end; ++i)
           {
+            if (!solid.peridynamic[i])
+              continue; // set by fe_rows below
             const double inv_mi    = inv_m[i];
             const double theta_m_i = theta_over_m[i];
             double       f[dim]    = {};
@@ -141,6 +145,8 @@ namespace hfpd
           }
       },
       2000);
+    if (fe_rows)
+      fe_rows->set_internal_force(u, force);
   }
 
   template <int dim>
@@ -160,6 +166,8 @@ namespace hfpd
       [&](const std::size_t begin, const std::size_t end) {
         for (std::size_t i = begin; i < end; ++i)
           {
+            if (!solid.peridynamic[i])
+              continue; // fe_rows below
             double f[dim] = {};
             // All bonds, broken or not (physics.md section 1).
             for (auto k = bonds.offsets[i]; k < bonds.offsets[i + 1]; ++k)
@@ -185,6 +193,8 @@ namespace hfpd
           }
       },
       2000);
+    if (fe_rows)
+      fe_rows->add_pore_pressure_force(p, biot.intact, force);
   }
 
   // The same sum as add_pore_pressure_force(), differentiated: bond k of i
@@ -198,6 +208,8 @@ namespace hfpd
                                         std::vector<double>       &values,
                                         const BiotCoefficients    &biot) const
   {
+    if (!solid.peridynamic[i])
+      return fe_rows->pore_pressure_row(i, biot.intact, columns, values);
     const auto &bonds = solid.families();
     const auto &x     = solid.position;
     const auto  n     = bonds.offsets[i + 1] - bonds.offsets[i];
@@ -235,6 +247,11 @@ namespace hfpd
                                       std::vector<std::int32_t> &slot,
                                       const bool with_dilatation) const
   {
+    if (!solid.peridynamic[i])
+      {
+        std::vector<double> blocks;
+        return fe_rows->tangent_row(i, columns, blocks, slot);
+      }
     const auto &bonds = solid.families();
     columns.clear();
     const auto add = [&](const std::int32_t k) {
@@ -271,6 +288,8 @@ namespace hfpd
                                   std::vector<std::int32_t> &slot,
                                   const bool with_dilatation) const
   {
+    if (!solid.peridynamic[i])
+      return fe_rows->tangent_row(i, columns, blocks, slot);
     const auto   &bonds = solid.families();
     const auto   &x     = solid.position;
     const double  Vi    = solid.volume[i];

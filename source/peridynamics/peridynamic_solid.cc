@@ -39,6 +39,9 @@ namespace hfpd
                         halo.global_index.end());
     volume.insert(volume.end(), halo.volume.begin(), halo.volume.end());
     build_families(with_mechanics);
+    peridynamic.resize(position.size());
+    for (std::size_t i = 0; i < position.size(); ++i)
+      peridynamic[i] = scene.is_peridynamic(position[i]);
     exchange.reinit(node_dofs.locally_owned_dofs(),
                     global_index,
                     n_owned_nodes(),
@@ -327,7 +330,7 @@ namespace hfpd
     std::size_t newly_broken = 0;
     for (std::size_t i = 0; i < n_family; ++i)
       for (auto k = bonds.offsets[i]; k < bonds.offsets[i + 1]; ++k)
-        if (!bonds.broken[k] && bond_stretch(i, k, u) > s_c)
+        if (!bonds.broken[k] && breakable(i, k) && bond_stretch(i, k, u) > s_c)
           {
             bonds.broken[k] = 1;
             newly_broken += (i < n_owned_nodes());
@@ -344,7 +347,7 @@ namespace hfpd
     BondStretch largest{-1e300, Point<dim>(), Point<dim>()};
     for (std::size_t i = 0; i < n_owned_nodes(); ++i)
       for (auto k = bonds.offsets[i]; k < bonds.offsets[i + 1]; ++k)
-        if (!bonds.broken[k])
+        if (!bonds.broken[k] && breakable(i, k))
           {
             const double s = bond_stretch(i, k, u);
             if (s > largest.stretch)

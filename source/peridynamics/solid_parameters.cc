@@ -32,6 +32,20 @@ namespace hfpd
       SelectionNames<VolumeCorrection>{{VolumeCorrection::none, "none"},
                                        {VolumeCorrection::partial_volume,
                                         "partial volume"}});
+    prm.add_parameter(
+      "PD zone",
+      pd_zone,
+      "Where the solid is peridynamic: boxes given by two opposite corners, "
+      "'x1, y1 : x2, y2' (three coordinates each in 3D), separated by ';'. "
+      "The Q1 vertices inside a box are PD nodes (OSB forces from their "
+      "whole families, whose bonds may break), the others finite element "
+      "vertices (Q1 linear elasticity, assembled from every cell around "
+      "them; their bonds never break), spliced as in Zaccariotto et al. "
+      "2018: a linear field gives no ghost forces (doc/theory.md section "
+      "9). Each box must hold every initial and natural crack it meets with "
+      "a horizon to spare, and be at least 2 delta wide. Empty: PD in the "
+      "whole box.",
+      Anything());
     prm.leave_subsection();
   }
 

@@ -50,6 +50,17 @@ namespace hfpd
         "' cannot find the plate's displacement; a force-loaded rigid "
         "plate is available in 'consolidation' and one-way 'pressure "
         "driven' scenes (or use 'Plate load = displacement').");
+    if (scene.is_hybrid() && !accepts_hybrid_solid())
+      throw InputError(
+        "entry 'Peridynamics/PD zone' = '" + prm.peridynamics.pd_zone +
+        "': scene kind '" + prm.scene.kind +
+        "' cannot take a hybrid solid (it is available in 'pressure "
+        "driven' scenes); leave the entry empty for PD everywhere.");
+    if (scene.is_hybrid() && prm.solid.solver == SolidSolver::adr)
+      throw InputError(
+        "entry 'Peridynamics/PD zone' is set, with 'Solid/Solver' = adr: "
+        "ADR's stable mass is the PD one, which the finite element rows do "
+        "not have; use 'newton amg'.");
     if (prm.fracture.aperture_model == ApertureModel::from_bonds &&
         !needs_solid())
       throw InputError("entry 'Fracture flow/Aperture model' = from bonds "

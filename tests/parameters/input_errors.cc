@@ -95,6 +95,52 @@ main(int argc, char **argv)
             "no storage and no permeability",
             "subsection Material\n set Permeability k_r = 0\n"
             " set Porosity n_r = 0\n set Biot coefficient alpha = 1\nend\n");
+  const std::string pressure_driven =
+    "subsection Scene\n set Kind = pressure driven\nend\n"
+    "subsection Solid boundary conditions\n subsection Left\n"
+    "  set Type = fixed\n end\nend\n"
+    "subsection Cracks\n set Initial cracks = 0.4, 0.5 : 0.6, 0.5\nend\n";
+  try_input(log,
+            "PD zone: a box that leaves the domain",
+            pressure_driven +
+              "subsection Peridynamics\n set PD zone = 0.2, 0.2 : 1.2, 0.8\n"
+              "end\n");
+  try_input(log,
+            "PD zone: a box narrower than 2 delta",
+            pressure_driven +
+              "subsection Peridynamics\n set PD zone = 0.2, 0.45 : 0.8, 0.5"
+              "\nend\n");
+  try_input(log,
+            "PD zone: a box that is not a box",
+            pressure_driven +
+              "subsection Peridynamics\n set PD zone = 0.2, 0.2\nend\n");
+  try_input(log,
+            "PD zone: a crack without a horizon to spare",
+            pressure_driven +
+              "subsection Peridynamics\n set PD zone = 0.41, 0.2 : 0.8, 0.8"
+              "\nend\n");
+  try_input(log,
+            "PD zone in a scene kind without a hybrid solid",
+            "subsection Scene\n set Kind = consolidation\nend\n"
+            "subsection Solid boundary conditions\n subsection Left\n"
+            "  set Type = fixed\n end\nend\n"
+            "subsection Peridynamics\n set PD zone = 0.2, 0.2 : 0.8, 0.8\n"
+            "end\n");
+  try_input(log,
+            "PD zone around the crack (valid)",
+            pressure_driven +
+              "subsection Peridynamics\n set PD zone = 0.3, 0.4 : 0.7, 0.6"
+              "\nend\n");
+  try_input(log,
+            "PD zone with the ADR solver",
+            pressure_driven +
+              "subsection Peridynamics\n set PD zone = 0.2, 0.2 : 0.8, 0.8"
+              "\nend\nsubsection Solid\n set Solver = adr\nend\n");
+  try_input(log,
+            "negative Biot storage (alpha below the porosity)",
+            "subsection Material\n set Biot coefficient alpha = 0\n"
+            " set Porosity n_r = 0.4\n set Young's modulus E = 1e8\n"
+            " set Fluid bulk modulus K_w = 1e8\nend\n");
   try_input(log,
             "fluid driven without an injection point",
             "subsection Scene\n set Kind = fluid driven\nend\n"

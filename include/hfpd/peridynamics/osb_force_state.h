@@ -19,14 +19,19 @@
 // pressures, or that of the more damaged end ('Solid/Broken bond
 // pressure').
 // A uniform strain gives the collapsed stress lambda tr(eps) I + 2 mu eps.
+// In a hybrid solid the rows of finite element vertices are those of
+// FiniteElementRows (every method below hands them over), whose pore force
+// takes the rock's alpha.
 #ifndef hfpd_osb_force_state_h
 #define hfpd_osb_force_state_h
 
 #include <deal.II/base/symmetric_tensor.h>
 
+#include <hfpd/peridynamics/finite_element_rows.h>
 #include <hfpd/peridynamics/peridynamic_solid.h>
 #include <hfpd/peridynamics/solid_parameters.h>
 
+#include <memory>
 #include <vector>
 
 namespace hfpd
@@ -166,7 +171,9 @@ namespace hfpd
     }
 
     const PeridynamicSolid<dim> &solid;
-    std::vector<double>          m, inv_m;
+    /// The finite element vertices' rows; null when every node is PD.
+    std::shared_ptr<const FiniteElementRows<dim>> fe_rows;
+    std::vector<double>                           m, inv_m;
     // Per bond, zero once broken, so that the force loops need neither a
     // branch nor a division: mu w V_j and mu w V_j/|xi|^2.
     std::vector<double>         intact_weight, intact_pair_weight;

@@ -16,6 +16,8 @@
 #include <hfpd/peridynamics/node_halo.h>
 #include <hfpd/scene.h>
 
+#include <algorithm>
+#include <cstdint>
 #include <vector>
 
 namespace hfpd
@@ -128,6 +130,17 @@ namespace hfpd
     types::global_dof_index
     n_global_bonds() const;
 
+    /// PD nodes over all ranks (the rest are finite element vertices).
+    types::global_dof_index
+    n_global_peridynamic_nodes() const
+    {
+      return Utilities::MPI::sum<types::global_dof_index>(
+        std::count(peridynamic.begin(),
+                   peridynamic.begin() + n_owned_nodes(),
+                   std::uint8_t(1)),
+        comm);
+    }
+
     const BondFamilies &
     families() const
     {
@@ -147,6 +160,24 @@ namespace hfpd
     std::vector<double>                  volume;
     /// Damage of the local nodes (the halo's from their owners).
     std::vector<double> damage;
+    /// Whether local node i is a PD node (1) or a finite element vertex (0)
+    /// of a hybrid solid ('Peridynamics/PD zone').
+    std::vector<std::uint8_t> peridynamic;
+
+    /// Whether some local node is a finite element vertex.
+    bool
+    has_finite_element_nodes() const
+    {
+      return scene.is_hybrid();
+    }
+
+    /// Only bonds between two PD nodes break (a finite element vertex's
+    /// stiffness does not come from its bonds).
+    bool
+    breakable(const std::size_t i, const std::size_t k) const
+    {
+      return peridynamic[i] && peridynamic[bonds.neighbour[k]];
+    }
 
   private:
     /// (|xi + eta| - |xi|)/|xi| of bond k of node i under @p u.

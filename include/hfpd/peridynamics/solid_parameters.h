@@ -30,6 +30,9 @@ namespace hfpd
   {
     double           horizon_ratio     = 3;
     VolumeCorrection volume_correction = VolumeCorrection::none;
+    /// Boxes (two opposite corners each) where the solid is PD; empty: the
+    /// whole box. Scene<dim> turns them into boxes and checks them.
+    std::string pd_zone;
 
     void
     add_parameters(ParameterHandler &prm);

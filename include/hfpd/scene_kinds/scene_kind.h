@@ -31,8 +31,8 @@ namespace hfpd
 
     /// What the kind needs of the scene beyond Scene's own checks; throws
     /// InputError (before anything is written). First the checks that
-    /// follow from needs_solid(), accepts_fe_pore_force() and
-    /// accepts_force_plate(), then the kind's
+    /// follow from needs_solid(), accepts_fe_pore_force(),
+    /// accepts_force_plate() and accepts_hybrid_solid(), then the kind's
     /// own check_scene().
     void
     check(const Scene<dim> &scene, const Parameters &prm) const;
@@ -52,6 +52,15 @@ namespace hfpd
     /// MonolithicCoupledStep, which balance the plate).
     virtual bool
     accepts_force_plate() const
+    {
+      return false;
+    }
+
+    /// Whether the kind's solid may be hybrid ('Peridynamics/PD zone'):
+    /// its forces go through OsbForceState alone (the u-p systems of the
+    /// coupled kinds do not take the finite element rows yet).
+    virtual bool
+    accepts_hybrid_solid() const
     {
       return false;
     }
