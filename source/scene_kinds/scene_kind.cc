@@ -55,7 +55,7 @@ namespace hfpd
         "entry 'Peridynamics/PD zone' = '" + prm.peridynamics.pd_zone +
         "': scene kind '" + prm.scene.kind +
         "' cannot take a hybrid solid (it is available in 'pressure "
-        "driven' scenes); leave the entry empty for PD everywhere.");
+        "driven' and 'fluid driven' scenes); leave the entry empty for PD everywhere.");
     if (scene.is_hybrid() && prm.solid.solver == SolidSolver::adr)
       throw InputError(
         "entry 'Peridynamics/PD zone' is set, with 'Solid/Solver' = adr: "
