@@ -8,7 +8,9 @@
 # field of issue 15 point 2 is not done), so the hybrid run saves only the
 # finite element rows' bond loops. Both run to 3450 s (94.9 MPa), past the
 # all-PD runs' propagation pressures (94.5 and 93.9 MPa).
-# Usage (after scripts/hfpd.sh builds hfpd): bash scripts/verify_hybrid.sh
+# With the argument 'paper', only Ex. 5 case 1, at the paper's resolution
+# (the scene as shipped: dx = 0.01 m, dt = 1 ms; about 16 min per run).
+# Usage (after scripts/hfpd.sh builds hfpd): bash scripts/verify_hybrid.sh [paper]
 set -euo pipefail
 cd "$(dirname "$0")/.."
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
@@ -16,8 +18,10 @@ out=hfpd-results/verify_hybrid
 mkdir -p "$out"
 hfpd=${HFPD:-./build/hfpd}
 zone="-0.3, -0.1 : 0.3, 0.1"
+resolution=${1:-coarse}
 names=()
 for mesh in 1 2; do
+  [ "$resolution" = paper ] && break
   end=3450
   for variant in pd hybrid; do
     name=mesh${mesh}_$variant
@@ -35,21 +39,25 @@ done
 # and dt = 10 ms (the coarse runs of doc/examples.md) to 2.4 s, all-PD and
 # with PD nodes in FLUID_ZONE only: p_inj and the crack's extent per step.
 fluid_zone="-0.6, -0.2 : 0.6, 0.2"
-coarse=(--set "Geometry/Lower left corner = -1.01, -1.01"
-  --set "Geometry/Upper right corner = 1.01, 1.01"
-  --set "Geometry/Grid spacing dx = 0.02" --set "Time/Time step = 1e-2"
-  --set "Output/Write VTU = false")
+ex5=(--set "Output/Write VTU = false")
+ex5_dx=0.01
+if [ "$resolution" != paper ]; then
+  ex5+=(--set "Geometry/Lower left corner = -1.01, -1.01"
+    --set "Geometry/Upper right corner = 1.01, 1.01"
+    --set "Geometry/Grid spacing dx = 0.02" --set "Time/Time step = 1e-2")
+  ex5_dx=0.02
+fi
 for variant in pd hybrid; do
-  name=ex5_case1_$variant
+  name=ex5_case1_${resolution}_$variant
   z=$([ $variant = hybrid ] && echo "$fluid_zone" || echo "")
   start=$(date +%s)
-  mpirun -np 2 "$hfpd" prm/natural_cracks_case1.prm "${coarse[@]}" \
+  mpirun -np 2 "$hfpd" prm/natural_cracks_case1.prm "${ex5[@]}" \
     --set "Peridynamics/PD zone = $z" \
     --set "Scene/Output directory = $out/$name" > "$out/$name.log" 2>&1
   echo $(($(date +%s) - start)) > "$out/$name.wall"
 done
 echo "machine: $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs), $(nproc) cores; PD zone of the Ex. 3 hybrid runs: $zone, of Ex. 5's: $fluid_zone"
-/usr/bin/python3 - "$out" "${names[@]}" <<'PY'
+[ ${#names[@]} -gt 0 ] && /usr/bin/python3 - "$out" "${names[@]}" <<'PY'
 import csv, re, sys
 from pathlib import Path
 out, names = Path(sys.argv[1]), sys.argv[2:]
@@ -85,14 +93,13 @@ for n, s in runs.items():
           f"{mpa(s['first'])}{rel(s['first'], ref['first']) if 'hybrid' in n else ''} | "
           f"{mpa(s['leaves'])}{rel(s['leaves'], ref['leaves']) if 'hybrid' in n else ''} | {s['wall']} |")
 PY
-/usr/bin/python3 - "$out" <<'PY'
+/usr/bin/python3 - "$out" "ex5_case1_$resolution" "$ex5_dx" <<'PY'
 import csv, re, sys
 from pathlib import Path
-out = Path(sys.argv[1])
+out, prefix, dx = Path(sys.argv[1]), sys.argv[2], float(sys.argv[3])
 def rows(name):
     return list(csv.DictReader(open(out / name / "statistics.csv")))
-pd, hy = rows("ex5_case1_pd"), rows("ex5_case1_hybrid")
-dx = 0.02
+pd, hy = rows(prefix + "_pd"), rows(prefix + "_hybrid")
 p_diff = max(abs(float(h["injection_pressure"]) / float(p["injection_pressure"]) - 1)
              for p, h in zip(pd, hy))
 ext = max(max(abs(float(h["crack_x_min"]) - float(p["crack_x_min"])),
@@ -104,7 +111,7 @@ def log(name, what):
 print(f"Ex. 5 case 1, dx = {dx}: {len(pd)} and {len(hy)} steps; "
       f"max |p_inj,hybrid/p_inj,PD - 1| over the steps = {p_diff:.4f} (target 0.02); "
       f"max crack-extent difference = {ext:.1f} dx (target 1)")
-for name in ("ex5_case1_pd", "ex5_case1_hybrid"):
+for name in (prefix + "_pd", prefix + "_hybrid"):
     last = rows(name)[-1]
     nodes = log(name, r"(\d+ PD nodes[^;]*) with")
     wall = (out / f"{name}.wall").read_text().strip()
