@@ -4,6 +4,7 @@
 #include <deal.II/fe/fe_values.h>
 
 #include <hfpd/peridynamics/finite_element_rows.h>
+#include <hfpd/peridynamics/tangent_row_blocks.h>
 
 #include <unordered_map>
 
@@ -167,18 +168,8 @@ namespace hfpd
                                       std::vector<double>       &blocks,
                                       std::vector<std::int32_t> &slot) const
   {
-    constexpr unsigned int bs = dim * dim, n = dim * n_vertices;
-    columns.clear();
-    blocks.clear();
-    const auto block = [&](const std::int32_t k) -> double * {
-      if (slot[k] < 0)
-        {
-          slot[k] = columns.size();
-          columns.push_back(k);
-          blocks.resize(blocks.size() + bs, 0.);
-        }
-      return blocks.data() + bs * slot[k];
-    };
+    constexpr unsigned int n = dim * n_vertices;
+    TangentRowBlocks<dim>  block(columns, blocks, slot);
     block(i); // the diagonal block first, as the OSB rows have it
     for_each_cell(i, [&](const Cell &c, const unsigned int a) {
       for (unsigned int b = 0; b < n_vertices; ++b)
@@ -190,8 +181,6 @@ namespace hfpd
                 c.matrices->stiffness[(dim * a + r) * n + dim * b + s];
         }
     });
-    for (const auto k : columns)
-      slot[k] = -1;
   }
 
   template <int dim>

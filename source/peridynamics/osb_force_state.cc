@@ -1,6 +1,7 @@
 #include <deal.II/base/parallel.h>
 
 #include <hfpd/peridynamics/osb_force_state.h>
+#include <hfpd/peridynamics/tangent_row_blocks.h>
 
 namespace hfpd
 {
@@ -290,21 +291,10 @@ namespace hfpd
   {
     if (!solid.peridynamic[i])
       return fe_rows->tangent_row(i, columns, blocks, slot);
-    const auto   &bonds = solid.families();
-    const auto   &x     = solid.position;
-    const double  Vi    = solid.volume[i];
-    constexpr int bs    = dim * dim;
-    columns.clear();
-    blocks.clear();
-    const auto block = [&](const std::int32_t k) -> double * {
-      if (slot[k] < 0)
-        {
-          slot[k] = columns.size();
-          columns.push_back(k);
-          blocks.resize(blocks.size() + bs, 0.);
-        }
-      return blocks.data() + bs * slot[k];
-    };
+    const auto           &bonds = solid.families();
+    const auto           &x     = solid.position;
+    const double          Vi    = solid.volume[i];
+    TangentRowBlocks<dim> block(columns, blocks, slot);
     // K_ik -= v (x) grad theta_n(k), over the family of n.
     const auto subtract_dilatation = [&](const std::size_t n,
                                          const double(&v)[dim]) {
@@ -369,8 +359,6 @@ namespace hfpd
           v[e] = Vi * c * g_i[e] / m[i];
         subtract_dilatation(i, v);
       }
-    for (const auto k : columns)
-      slot[k] = -1;
   }
 
   template <int dim>

@@ -9,7 +9,7 @@
 
 #include <hfpd/peridynamics/quasi_static_solver.h>
 
-#include "../pd_setup.h"
+#include "../pd_uniform_pressure.h"
 
 using namespace dealii;
 
@@ -96,19 +96,12 @@ check(std::ofstream     &log,
         << std::endl;
   }
   {
-    PdSetup<dim>                 setup(common +
+    PdSetup<dim> setup(common +
                        "subsection Solid boundary conditions\n"
-                                       " set Layer thickness = " +
+                       " set Layer thickness = " +
                        std::to_string(2 * radius) + "\n" + fixed_sides +
                        "end\n");
-    auto                        &solid = *setup.solid;
-    hfpd::QuasiStaticSolver<dim> qs(solid, setup.prm);
-    qs.set_pore_pressure(std::vector<double>(solid.n_owned_nodes(), 1e7));
-    qs.solve_without_breaking(0, 0.);
-    double worst = 0;
-    for (const double v : qs.displacement())
-      worst = std::max(worst, std::abs(v));
-    worst = Utilities::MPI::max(worst, MPI_COMM_WORLD);
+    const double worst = max_displacement_under_uniform_pressure(setup, 1e7);
     // Scale: the displacement p L/E that an unconfined body would see.
     const double rel = worst / (1e7 * L / 210e9);
     log << dim << "D " << name << ": uniform alpha p = 10 MPa, " << layer
