@@ -6,6 +6,7 @@
 #include <hfpd/peridynamics/finite_element_rows.h>
 #include <hfpd/peridynamics/tangent_row_blocks.h>
 
+#include <algorithm>
 #include <unordered_map>
 
 namespace hfpd

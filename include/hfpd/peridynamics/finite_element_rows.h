@@ -20,7 +20,6 @@
 
 #include <hfpd/peridynamics/peridynamic_solid.h>
 
-#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <map>
@@ -70,14 +69,6 @@ namespace hfpd
                       const double               alpha,
                       std::vector<std::int32_t> &columns,
                       std::vector<double>       &values) const;
-
-    /// Owned finite element vertices.
-    std::size_t
-    n_rows() const
-    {
-      return row_of_node.size() -
-             std::count(row_of_node.begin(), row_of_node.end(), no_row);
-    }
 
   private:
     static constexpr unsigned int n_vertices = 1u << dim;

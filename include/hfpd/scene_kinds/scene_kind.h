@@ -57,8 +57,10 @@ namespace hfpd
     }
 
     /// Whether the kind's solid may be hybrid ('Peridynamics/PD zone'):
-    /// its forces go through OsbForceState alone (the u-p systems of the
-    /// coupled kinds do not take the finite element rows yet).
+    /// its forces, tangents and pore force blocks all come from
+    /// OsbForceState, which hands the finite element vertices' rows over
+    /// (the consolidation kind's finite element and dilatation pore forces
+    /// and its checks are not made for them yet).
     virtual bool
     accepts_hybrid_solid() const
     {
