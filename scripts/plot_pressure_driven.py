@@ -22,6 +22,7 @@ import matplotlib.tri as mtri
 
 sys.path.insert(0, os.path.dirname(__file__))
 from plot_vtu_field import read_record  # noqa: E402
+from pressure_driven_results import notch_exit_pressure  # noqa: E402
 
 results, figdir, table = sys.argv[1:4]
 E, nu, Gc, l_c = 210e9, 0.3, 2700.0, 0.05
@@ -60,19 +61,9 @@ lines = ["| run | p [MPa] | centre half opening [m] | Sneddon [m] | max abs(u/u_
 
 
 def propagation(run):
-    """Crack pressure of the first step with a fracture cell beyond the
-    notch ends x = +-l_c (from statistics.csv)."""
-    path = os.path.join(results, run, "statistics.csv")
-    if not os.path.exists(path):
-        return None
-    for r in csv.DictReader(open(path)):
-        lo, hi = float(r["fracture_zone_x_min"]), float(r["fracture_zone_x_max"])
-        dx = 0.01 if "mesh1" in run else 0.005
-        if hi > l_c + 0.5 * dx or lo < -l_c - 0.5 * dx:
-            return float(r["crack_pressure"])
-    return None
-
-
+    """Crack pressure at which the fracture zone leaves the notch."""
+    return notch_exit_pressure(os.path.join(results, run, "statistics.csv"),
+                               0.01 if "mesh1" in run else 0.005, l_c)
 for run, label in runs:
     opening = rows(run, "half_opening")
     if not opening:

@@ -60,6 +60,8 @@ echo "machine: $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs), $(n
 [ ${#names[@]} -gt 0 ] && /usr/bin/python3 - "$out" "${names[@]}" <<'PY'
 import csv, re, sys
 from pathlib import Path
+sys.path.insert(0, "scripts")
+from pressure_driven_results import notch_exit_pressure
 out, names = Path(sys.argv[1]), sys.argv[2:]
 l_c = 0.05
 def summary(name):
@@ -70,13 +72,8 @@ def summary(name):
                  key=lambda r: abs(float(r["x"])))
     first = next((float(r["computed"]) for r in ver
                   if r["quantity"] == "initiation_pressure"), None)
-    dx = 0.01 if name.startswith("mesh1") else 0.005
-    leaves = None
-    for r in csv.DictReader(open(out / name / "statistics.csv")):
-        lo, hi = float(r["fracture_zone_x_min"]), float(r["fracture_zone_x_max"])
-        if hi > l_c + 0.5 * dx or lo < -l_c - 0.5 * dx:
-            leaves = float(r["crack_pressure"])
-            break
+    leaves = notch_exit_pressure(str(out / name / "statistics.csv"),
+                                 0.01 if name.startswith("mesh1") else 0.005, l_c)
     return dict(pd=int(nodes.group(1)), fe=int(nodes.group(2) or 0),
                 opening=float(centre["computed"]), first=first, leaves=leaves,
                 wall=int((out / f"{name}.wall").read_text()))
