@@ -15,7 +15,6 @@ namespace hfpd
   FiniteElementRows<dim>::FiniteElementRows(const PeridynamicSolid<dim> &solid,
                                             const double                 E,
                                             const double                 nu)
-    : solid(solid)
   {
     const double      mu      = E / (2 * (1 + nu));
     const double      lambda  = E * nu / ((1 + nu) * (1 - 2 * nu));

@@ -1,5 +1,6 @@
 #include <deal.II/base/parallel.h>
 
+#include <hfpd/peridynamics/finite_element_rows.h>
 #include <hfpd/peridynamics/osb_force_state.h>
 #include <hfpd/peridynamics/tangent_row_blocks.h>
 

@@ -98,7 +98,6 @@ namespace hfpd
         f(cells[entries[k].first], entries[k].second);
     }
 
-    const PeridynamicSolid<dim>            &solid;
     std::map<unsigned int, ElementMatrices> matrices_of_level;
     std::vector<Cell>                       cells;
     /// Per owned node, its row among the finite element vertices or no_row;

@@ -27,7 +27,6 @@
 
 #include <deal.II/base/symmetric_tensor.h>
 
-#include <hfpd/peridynamics/finite_element_rows.h>
 #include <hfpd/peridynamics/peridynamic_solid.h>
 #include <hfpd/peridynamics/solid_parameters.h>
 
@@ -37,6 +36,9 @@
 namespace hfpd
 {
   using namespace dealii;
+
+  template <int dim>
+  class FiniteElementRows;
 
   template <int dim>
   class OsbForceState
