@@ -4,6 +4,7 @@
 #include <hfpd/scene.h>
 
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 namespace hfpd
@@ -172,6 +173,30 @@ namespace hfpd
       parse_cracks(prm.cracks.natural_cracks, "Cracks/Natural cracks");
 
     parse_pd_zone(prm.peridynamics.pd_zone);
+
+    coarsening_levels = g.coarsening_levels;
+    cells_per_level   = g.cells_per_level;
+    if (is_graded())
+      {
+        const std::string entry =
+          "entry 'Geometry/Far-field coarsening levels' = " +
+          std::to_string(coarsening_levels);
+        if (pd_zone.empty())
+          throw InputError(entry +
+                           " needs a fine region: set 'Peridynamics/PD "
+                           "zone' (the cells of size dx cover its boxes "
+                           "and a band of 2 delta), or set the entry to 0.");
+        const unsigned int factor = 1u << coarsening_levels;
+        for (unsigned int d = 0; d < dim; ++d)
+          if (n_cells[d] % factor != 0)
+            throw InputError(
+              entry + ": the far-field cell, 2^" +
+              std::to_string(coarsening_levels) + " dx = " +
+              to_string(factor * dx) + " m, does not nest in the box: its " +
+              std::string(1, axis[d]) + " side has " +
+              std::to_string(n_cells[d]) + " cells of dx, not a multiple of " +
+              std::to_string(factor) + ". Use fewer levels or change the box.");
+      }
 
     for (unsigned int s = 0; s < 2 * dim; ++s)
       {
@@ -394,11 +419,48 @@ namespace hfpd
   }
 
   template <int dim>
+  std::vector<std::pair<Point<dim>, Point<dim>>>
+  Scene<dim>::fine_region() const
+  {
+    std::vector<std::pair<Point<dim>, Point<dim>>> region;
+    for (auto [low, high] : pd_zone)
+      {
+        for (unsigned int d = 0; d < dim; ++d)
+          {
+            low[d]  = std::max(lower_left[d], low[d] - 2 * horizon);
+            high[d] = std::min(upper_right[d], high[d] + 2 * horizon);
+          }
+        region.emplace_back(low, high);
+      }
+    return region;
+  }
+
+  template <int dim>
+  double
+  Scene<dim>::distance_to_fine_region(const Point<dim> &p) const
+  {
+    double distance = std::numeric_limits<double>::max();
+    for (const auto &[low, high] : fine_region())
+      {
+        double gap2 = 0;
+        for (unsigned int d = 0; d < dim; ++d)
+          {
+            const double gap = std::max({0., low[d] - p[d], p[d] - high[d]});
+            gap2 += gap * gap;
+          }
+        distance = std::min(distance, std::sqrt(gap2));
+      }
+    return distance;
+  }
+
+  template <int dim>
   void
   Scene<dim>::create_mesh(parallel::distributed::Triangulation<dim> &tria) const
   {
     unsigned int              refinements = 0;
     std::vector<unsigned int> coarse(n_cells.begin(), n_cells.end());
+    for (unsigned int &n : coarse)
+      n >>= coarsening_levels;
     // Keep at least two coarse cells per direction where possible, so that
     // p4est has trees to distribute.
     while (true)
@@ -415,6 +477,38 @@ namespace hfpd
     GridGenerator::subdivided_hyper_rectangle(
       tria, coarse, lower_left, upper_right, /*colorize=*/true);
     tria.refine_global(refinements);
+
+    // Ring by ring: a cell of side h is split while its gap to the fine
+    // region (the largest per-axis gap between the two boxes) is below
+    // 'Cells per coarsening level' times h. Cells touching the region are
+    // always split, so every vertex in its closure ends up on cells of dx
+    // only and none of them hangs.
+    const auto region = fine_region();
+    const double tolerance = 1e-8 * dx;
+    for (unsigned int level = 0; level < coarsening_levels; ++level)
+      {
+        for (const auto &cell : tria.active_cell_iterators())
+          if (cell->is_locally_owned())
+            {
+              const auto   box = cell->bounding_box();
+              const double h   = box.side_length(0);
+              if (h < 1.5 * dx)
+                continue;
+              double gap = std::numeric_limits<double>::max();
+              for (const auto &[low, high] : region)
+                {
+                  double g = 0;
+                  for (unsigned int d = 0; d < dim; ++d)
+                    g = std::max({g,
+                                  low[d] - box.get_boundary_points().second[d],
+                                  box.get_boundary_points().first[d] - high[d]});
+                  gap = std::min(gap, g);
+                }
+              if (gap < cells_per_level * h - tolerance)
+                cell->set_refine_flag();
+            }
+        tria.execute_coarsening_and_refinement();
+      }
   }
 
   template <int dim>
@@ -479,10 +573,15 @@ namespace hfpd
           for (const auto &[low, high] : pd_zone)
             {
               bool inside = true;
+              // (Where the crack meets the domain's side, the box's side
+              // on it is enough.)
               for (const Point<2> &e : {crack.a, crack.b})
                 for (unsigned int d = 0; d < 2; ++d)
-                  inside = inside && e[d] - horizon >= low[d] - 1e-8 * dx &&
-                           e[d] + horizon <= high[d] + 1e-8 * dx;
+                  inside = inside &&
+                           std::max(e[d] - horizon, lower_left[d]) >=
+                             low[d] - 1e-8 * dx &&
+                           std::min(e[d] + horizon, upper_right[d]) <=
+                             high[d] + 1e-8 * dx;
               held = held || inside;
             }
           if (!held)

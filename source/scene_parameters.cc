@@ -6,6 +6,7 @@ namespace hfpd
 {
   using dealii::Patterns::Anything;
   using dealii::Patterns::Double;
+  using dealii::Patterns::Integer;
   using dealii::Patterns::Selection;
 
   void
@@ -55,8 +56,24 @@ namespace hfpd
     prm.add_parameter("Grid spacing dx",
                       grid_spacing,
                       "Uniform spacing of the Q1 mesh and of the PD nodes "
-                      "[m]; must divide every side of the box.",
+                      "[m]; must divide every side of the box. With "
+                      "coarsening levels, the spacing of the fine region.",
                       Double(1e-12));
+    prm.add_parameter(
+      "Far-field coarsening levels",
+      coarsening_levels,
+      "0: one uniform mesh of spacing dx. L > 0: a graded mesh (p4est "
+      "refinement with hanging-node constraints) whose cells grow from dx "
+      "in the fine region, the boxes of 'Peridynamics/PD zone' widened by "
+      "2 delta, to 2^L dx in the far field; needs a PD zone, and 2^L dx "
+      "must divide every side of the box.",
+      Integer(0, 20));
+    prm.add_parameter("Cells per coarsening level",
+                      cells_per_level,
+                      "With coarsening levels: the width of each ring of "
+                      "equal cells around the fine region, in cells of that "
+                      "ring (more: a smoother grading and more cells).",
+                      Integer(1, 64));
     prm.leave_subsection();
   }
 

@@ -26,12 +26,32 @@ namespace hfpd
     /// consistency; throws InputError with the entry and value at fault.
     explicit Scene(const Parameters &prm);
 
-    /// A uniform mesh of spacing dx on a p4est triangulation: a coarse mesh
-    /// refined globally as often as the cell counts allow (p4est is much
-    /// faster with few coarse cells). Boundary ids: 0 left (x-), 1 right,
-    /// 2 bottom (y-), 3 top, 4 front (z-), 5 back.
+    /// A mesh of spacing dx on a p4est triangulation: a coarse mesh refined
+    /// globally as often as the cell counts allow (p4est is much faster
+    /// with few coarse cells). With 'Geometry/Far-field coarsening levels'
+    /// L > 0 the coarse cells are 2^L dx and are refined towards the fine
+    /// region only, ring by ring; the flags depend on the geometry alone, so
+    /// the mesh is the same on any number of ranks. Boundary ids: 0 left
+    /// (x-), 1 right, 2 bottom (y-), 3 top, 4 front (z-), 5 back.
     void
     create_mesh(parallel::distributed::Triangulation<dim> &tria) const;
+
+    /// Whether the mesh is graded (has hanging vertices).
+    bool
+    is_graded() const
+    {
+      return coarsening_levels > 0;
+    }
+
+    /// The region of cells of size dx on a graded mesh: the PD zone's
+    /// boxes widened by 2 delta (each family member of a PD node has its
+    /// whole family there), clipped to the domain.
+    std::vector<std::pair<Point<dim>, Point<dim>>>
+    fine_region() const;
+
+    /// The distance from @p p to the fine region (0 inside).
+    double
+    distance_to_fine_region(const Point<dim> &p) const;
 
     bool
     contains(const Point<dim> &p, const double tolerance = 1e-10) const;
@@ -107,6 +127,10 @@ namespace hfpd
     Point<dim>                    upper_right;
     double                        dx;
     std::array<unsigned int, dim> n_cells;
+    /// 'Geometry/Far-field coarsening levels' and 'Cells per coarsening
+    /// level'.
+    unsigned int coarsening_levels = 0;
+    unsigned int cells_per_level   = 2;
     double                        horizon;
     /// Families hold the nodes within this distance: the horizon, or with
     /// 'Peridynamics/Volume correction = partial volume' every node whose

@@ -33,6 +33,9 @@ namespace hfpd
     std::string lower_left   = "0, 0";
     std::string upper_right  = "1, 1";
     double      grid_spacing = 0.01;
+    /// 0: uniform; L > 0: cells of 2^L dx in the far field.
+    unsigned int coarsening_levels = 0;
+    unsigned int cells_per_level   = 2;
 
     void
     add_parameters(ParameterHandler &prm);

@@ -41,6 +41,10 @@ namespace hfpd
     dofs.distribute_dofs(fe);
     owned = dofs.locally_owned_dofs();
     DoFTools::extract_locally_relevant_dofs(dofs, relevant);
+    hanging.clear();
+    hanging.reinit(relevant);
+    DoFTools::make_hanging_node_constraints(dofs, hanging);
+    hanging.close();
 
     make_constraints(0.);
     // The pattern must allow every constrained DoF's row: build it with
@@ -79,21 +83,24 @@ namespace hfpd
           }
     }
 
+    matrices_of_level.clear();
     for (const auto &cell : dofs.active_cell_iterators())
-      if (cell->is_locally_owned())
+      if (!cell->is_artificial() &&
+          matrices_of_level.find(cell->level()) == matrices_of_level.end())
         {
-          q1_element_matrices<dim>(cell, mass, stiffness);
-          lumped_mass.assign(mass.m(), 0.);
-          for (unsigned int i = 0; i < mass.m(); ++i)
-            for (unsigned int j = 0; j < mass.n(); ++j)
-              lumped_mass[j] += mass(i, j);
+          CellMatrices m;
+          q1_element_matrices<dim>(cell, m.mass, m.stiffness);
+          m.lumped_mass.assign(m.mass.m(), 0.);
+          for (unsigned int i = 0; i < m.mass.m(); ++i)
+            for (unsigned int j = 0; j < m.mass.n(); ++j)
+              m.lumped_mass[j] += m.mass(i, j);
           if (prm.time.storage_matrix == StorageMatrix::lumped)
             {
-              mass = 0;
-              for (unsigned int i = 0; i < mass.m(); ++i)
-                mass(i, i) = lumped_mass[i];
+              m.mass = 0;
+              for (unsigned int i = 0; i < m.mass.m(); ++i)
+                m.mass(i, i) = m.lumped_mass[i];
             }
-          break;
+          matrices_of_level.emplace(cell->level(), std::move(m));
         }
 
     std::vector<Point<dim>> locations;
@@ -110,6 +117,9 @@ namespace hfpd
   {
     constraints.clear();
     constraints.reinit(relevant);
+    // Hanging vertices first: the boundary values then skip a hanging
+    // vertex on a pressure side, which follows its parents there.
+    DoFTools::make_hanging_node_constraints(dofs, constraints);
     const MappingQ<dim> mapping(1);
     for (unsigned int side = 0; side < 2 * dim; ++side)
       if (scene.flow_sides[side].prescribed_pressure)
@@ -282,7 +292,8 @@ namespace hfpd
           const double s = p.storage, h = p.permeability / mu_w;
           const double beta = fixed_stress_storage(p);
           // beta_s L (p^{n+1} - p^n): in both A and B.
-          const double beta_s = stabilisation_coefficient(cell, p);
+          const double beta_s    = stabilisation_coefficient(cell, p);
+          const auto &[mass, stiffness, lumped] = cell_matrices(cell);
           for (unsigned int i = 0; i < n; ++i)
             for (unsigned int j = 0; j < n; ++j)
               {
@@ -676,6 +687,7 @@ namespace hfpd
           const auto  &p = coupling[cell->active_cell_index()];
           const double s = p.storage, h = p.permeability / mu_w;
           const double beta_s = stabilisation_coefficient(cell, p);
+          const auto &[mass, stiffness, lumped] = cell_matrices(cell);
           cell->get_dof_indices(dof_indices);
           std::fill(r.begin(), r.end(), 0.);
           f = 0;
@@ -702,16 +714,19 @@ namespace hfpd
                 }
               r[i] += stabilisation_term - f(i);
               injected += f(i);
-              if (constraints.is_constrained(dof_indices[i]))
-                {
-                  // Summed over all rows the term is zero: what it puts
-                  // on the pressure sides' rows it took from the free
-                  // ones, a flux through those sides.
-                  constrained_residual += r[i] - stabilisation_term;
-                  stabilisation_inflow += stabilisation_term;
-                }
-              else
-                free_residual += r[i];
+              // Summed over all rows the stabilisation is zero: what it
+              // puts on the pressure sides' rows it took from the free
+              // ones, a flux through those sides.
+              double on_sides = 0;
+              add_to_balance(dof_indices[i],
+                             stabilisation_term,
+                             on_sides,
+                             free_residual);
+              stabilisation_inflow += on_sides;
+              add_to_balance(dof_indices[i],
+                             r[i] - stabilisation_term,
+                             constrained_residual,
+                             free_residual);
             }
         }
     for (const auto &source : source_points->points_on_this_rank())
@@ -721,10 +736,10 @@ namespace hfpd
           {
             const double share = q * source.shape_values[i];
             injected += share;
-            if (constraints.is_constrained(source.dof_indices[i]))
-              constrained_residual -= share;
-            else
-              free_residual -= share;
+            add_to_balance(source.dof_indices[i],
+                           -share,
+                           constrained_residual,
+                           free_residual);
           }
       }
     // The skeleton's share, Q^T (u^{n+1} - u^n), per owned row.
@@ -734,10 +749,7 @@ namespace hfpd
         {
           const double c = (*skeleton_change)[i];
           skeleton += c;
-          if (constraints.is_constrained(i))
-            constrained_residual += c;
-          else
-            free_residual += c;
+          add_to_balance(i, c, constrained_residual, free_residual);
         }
     StepReport report;
     report.skeleton_change  = Utilities::MPI::sum(skeleton, comm);
@@ -748,6 +760,23 @@ namespace hfpd
     report.stabilisation_inflow =
       Utilities::MPI::sum(stabilisation_inflow, comm);
     return report;
+  }
+
+  template <int dim>
+  void
+  DarcyFlow<dim>::add_to_balance(const types::global_dof_index dof,
+                                 const double                  value,
+                                 double                       &constrained,
+                                 double                       &free) const
+  {
+    if (hanging.is_constrained(dof))
+      {
+        // The weights sum to one; the parents of a 2:1 mesh do not hang.
+        for (const auto &[parent, weight] : *hanging.get_constraint_entries(dof))
+          add_to_balance(parent, weight * value, constrained, free);
+        return;
+      }
+    (constraints.is_constrained(dof) ? constrained : free) += value;
   }
 
   template <int dim>
@@ -762,6 +791,7 @@ namespace hfpd
       if (cell->is_locally_owned())
         {
           const double s = coupling[cell->active_cell_index()].storage;
+          const auto  &lumped_mass = cell_matrices(cell).lumped_mass;
           cell->get_dof_indices(dof_indices);
           // The rows of M sum to the lumped mass: int s p = sum_j s m_j p_j.
           for (unsigned int j = 0; j < n; ++j)

@@ -31,21 +31,20 @@ namespace hfpd
   {
     const auto       &solid   = problem.peridynamic_solid();
     const auto       &frozen  = problem.frozen();
+    const auto       &columns = problem.frozen_columns();
     const std::size_t n_owned = solid.n_owned_nodes();
     const double     *in      = src.trilinos_vector()[0];
     v.assign(dim * solid.n_local_nodes(), 0.);
+    // Zero columns at the frozen components; a hanging vertex's value then
+    // comes from its parents (K P v, P the hanging-node interpolation).
     for (std::size_t i = 0; i < n_owned; ++i)
       for (unsigned int d = 0; d < dim; ++d)
-        v[dim * i + d] = in[row[i] + d];
+        v[dim * i + d] = columns[dim * i + d] ? 0. : in[row[i] + d];
     problem.set_owned(v);
-    // Zero columns at the frozen components, the halo's included (the
-    // frozen flags of halo copies agree with their owners').
-    for (std::size_t k = 0; k < v.size(); ++k)
-      if (frozen[k])
-        v[k] = 0;
     const auto &forces = problem.force_state();
     forces.dilatation(v, theta);
     forces.internal_force(v, theta, force);
+    problem.condense(force); // P^T K P v
     double       *out      = dst.trilinos_vector()[0];
     const double *diagonal = frozen_diagonal.trilinos_vector()[0];
     for (std::size_t i = 0; i < n_owned; ++i)

@@ -31,7 +31,13 @@ namespace hfpd
     compute_volumes();
     // Forces need u within delta of the owned nodes and the dilatation of
     // every family member, i.e. u within 2 delta; damage alone needs delta.
-    const double reach = (with_mechanics ? 2 : 1) * scene.family_radius;
+    // The finite element rows of a graded mesh need the vertices of every
+    // cell around an owned vertex, up to a far-field cell's diagonal away.
+    const double far_cell = std::sqrt(double(dim)) * scene.dx *
+                            (1u << scene.coarsening_levels) * (1 + 1e-6);
+    const double reach =
+      std::max((with_mechanics ? 2 : 1) * scene.family_radius,
+               with_mechanics && scene.is_graded() ? far_cell : 0.);
     halo.build(position, global_index, volume, reach, comm);
     position.insert(position.end(), halo.position.begin(), halo.position.end());
     global_index.insert(global_index.end(),

@@ -1,5 +1,6 @@
 #include <hfpd/errors.h>
 #include <hfpd/peridynamics/adr_solver.h>
+#include <hfpd/peridynamics/hanging_vertices.h>
 #include <hfpd/peridynamics/newton_amg_solver.h>
 #include <hfpd/peridynamics/quasi_static_solver.h>
 #include <hfpd/timer_section.h>
@@ -60,6 +61,8 @@ namespace hfpd
     pore_pressure.assign(solid.n_local_nodes(), 0.);
     external.assign(dim * solid.n_owned_nodes(),
                     0.); // residual() before a solve
+    if (solid.scene_of().is_graded())
+      hanging = std::make_unique<HangingVertices<dim>>(solid);
     if (prm.solid.solver == SolidSolver::adr)
       adr = std::make_unique<AdrSolver<dim>>(*this);
     else
@@ -74,7 +77,17 @@ namespace hfpd
   void
   QuasiStaticSolver<dim>::set_owned(std::vector<double> &values) const
   {
+    if (hanging)
+      hanging->interpolate(values);
     solid.halo_exchange().update(values, dim);
+  }
+
+  template <int dim>
+  void
+  QuasiStaticSolver<dim>::condense(std::vector<double> &r) const
+  {
+    if (hanging)
+      hanging->condense(r);
   }
 
   template <int dim>
@@ -86,7 +99,7 @@ namespace hfpd
     for (std::size_t k = 0; k < n; ++k)
       if (!is_frozen[k])
         u[k] = values[k];
-    solid.halo_exchange().update(u, dim);
+    set_owned(u);
   }
 
   template <int dim>
@@ -127,10 +140,13 @@ namespace hfpd
         cache_valid = true;
       }
     r.resize(cached_force.size());
+    for (std::size_t k = 0; k < r.size(); ++k)
+      r[k] = cached_force[k] + external[k];
+    condense(r); // before the frozen rows go: a hanging row is frozen
     double norm2 = 0;
     for (std::size_t k = 0; k < r.size(); ++k)
       {
-        r[k] = is_frozen[k] ? 0. : cached_force[k] + external[k];
+        r[k] = is_frozen[k] ? 0. : r[k];
         norm2 += r[k] * r[k];
       }
     return std::sqrt(Utilities::MPI::sum(norm2, solid.communicator()));
@@ -148,9 +164,12 @@ namespace hfpd
     const std::size_t   n_family = solid.n_family_nodes();
     const std::size_t   n_owned  = solid.n_owned_nodes();
     std::vector<double> anchored(n_local, 0.);
+    // The finite element zone of a hybrid solid does not break and is held
+    // by the sides (whose far-field vertices of a graded mesh may have no
+    // bonds at all): its vertices anchor the PD nodes bonded to them.
     for (std::size_t i = 0; i < n_local; ++i)
       for (unsigned int d = 0; d < dim; ++d)
-        if (bcs.constrained[dim * i + d])
+        if (bcs.constrained[dim * i + d] || !solid.peridynamic[i])
           anchored[i] = 1;
     types::global_dof_index n_anchored = 0, previous = 0;
     do
@@ -197,12 +216,18 @@ namespace hfpd
     solid.halo_exchange().update(weak, 1);
 
     is_frozen.assign(dim * n_local, false);
+    is_frozen_column.assign(dim * n_local, false);
     std::size_t n_detached = 0;
     for (std::size_t i = 0; i < n_local; ++i)
       {
         const bool held = anchored[i] > 0 && weak[i] == 0;
+        const bool hangs = hanging && hanging->hanging()[i];
         for (unsigned int d = 0; d < dim; ++d)
-          is_frozen[dim * i + d] = bcs.constrained[dim * i + d] || !held;
+          {
+            const bool fixed = bcs.constrained[dim * i + d] || !held;
+            is_frozen[dim * i + d]        = fixed || hangs;
+            is_frozen_column[dim * i + d] = fixed && !hangs;
+          }
         n_detached += (i < n_owned && !held);
       }
     n_frozen_nodes =
@@ -219,6 +244,8 @@ namespace hfpd
     for (std::size_t k = 0; k < u.size(); ++k)
       if (bcs.constrained[k])
         u[k] = bcs.value[k];
+    if (hanging)
+      set_owned(u); // a hanging vertex on a side follows its parents
 
     const std::size_t n_owned = solid.n_owned_nodes();
     external.assign(dim * n_owned, 0.);
@@ -243,13 +270,15 @@ namespace hfpd
     // value zero (fixed sides) the internal part is zero and no bond loop
     // is needed.
     std::vector<double> u_prescribed(u.size(), 0.), force;
-    bool                any_prescribed = false;
     for (std::size_t k = 0; k < u.size(); ++k)
-      if (bcs.constrained[k] && u[k] != 0)
-        {
-          u_prescribed[k] = u[k];
-          any_prescribed  = true;
-        }
+      if (bcs.constrained[k])
+        u_prescribed[k] = u[k];
+    if (hanging)
+      set_owned(u_prescribed);
+    const bool any_prescribed =
+      std::any_of(u_prescribed.begin(), u_prescribed.end(), [](double v) {
+        return v != 0;
+      });
     force.assign(external.size(), 0.);
     // (A local decision: u holds the halo's prescribed values too.)
     if (any_prescribed)
@@ -259,10 +288,13 @@ namespace hfpd
         forces.dilatation(u_prescribed, theta);
         forces.internal_force(u_prescribed, theta, force);
       }
+    for (std::size_t k = 0; k < force.size(); ++k)
+      force[k] += external[k];
+    condense(force);
     double norm2 = 0;
     for (std::size_t k = 0; k < force.size(); ++k)
       if (!is_frozen[k])
-        norm2 += (force[k] + external[k]) * (force[k] + external[k]);
+        norm2 += force[k] * force[k];
     return std::sqrt(Utilities::MPI::sum(norm2, solid.communicator()));
   }
 

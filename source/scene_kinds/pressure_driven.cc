@@ -58,6 +58,14 @@ namespace hfpd
         return true;
       }
 
+      /// One way only: the two-way coupling's Q does not take hanging
+      /// vertices yet.
+      bool
+      accepts_graded_mesh() const override
+      {
+        return !prm.pressure_driven.two_way;
+      }
+
       void
       setup(SceneFields<dim> &f) override
       {

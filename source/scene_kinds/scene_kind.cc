@@ -54,8 +54,24 @@ namespace hfpd
       throw InputError(
         "entry 'Peridynamics/PD zone' = '" + prm.peridynamics.pd_zone +
         "': scene kind '" + prm.scene.kind +
-        "' cannot take a hybrid solid (it is available in 'pressure "
-        "driven' and 'fluid driven' scenes); leave the entry empty for PD everywhere.");
+        "' cannot take a hybrid solid (it is available in 'flow only', "
+        "'pressure driven' and 'fluid driven' scenes); leave the entry empty for PD everywhere.");
+    if (scene.is_graded() && !accepts_graded_mesh())
+      throw InputError(
+        "entry 'Geometry/Far-field coarsening levels' = " +
+        std::to_string(scene.coarsening_levels) + ": scene kind '" +
+        prm.scene.kind +
+        "' does not run on a graded mesh yet (available in 'flow only' and "
+        "one-way 'pressure driven' scenes); set it to 0 for a uniform mesh.");
+    if (scene.is_graded())
+      for (unsigned int s = 0; s < 2 * dim; ++s)
+        if (scene.solid_sides[s].type == SolidBoundaryType::traction)
+          throw InputError(
+            "entry 'Solid boundary conditions/" +
+            std::string(box_side_names[s]) +
+            "/Type' = traction, with 'Geometry/Far-field coarsening levels' "
+            "> 0: tractions are lumped on the uniform spacing dx, which the "
+            "graded mesh's far-field sides do not have; use a uniform mesh.");
     if (scene.is_hybrid() && prm.solid.solver == SolidSolver::adr)
       throw InputError(
         "entry 'Peridynamics/PD zone' is set, with 'Solid/Solver' = adr: "

@@ -29,6 +29,7 @@
 #include <hfpd/point_evaluator.h>
 #include <hfpd/scene.h>
 
+#include <map>
 #include <memory>
 
 namespace hfpd
@@ -275,9 +276,32 @@ namespace hfpd
     double                        coupled_step_end = 0; // its time + dt
     TimerOutput                  *timer            = nullptr;
 
-    FullMatrix<double>  mass, stiffness;    // unit-coefficient element matrices
-    std::vector<double> lumped_mass;        // row sums of mass
-    std::vector<int>    cell_local_indices; // n_dofs_per_cell per owned cell
+    /// The unit-coefficient element matrices of the cells of one level:
+    /// hfpd's cells are squares (cubes) of the box's axes, so all cells of
+    /// a level are translates of each other.
+    struct CellMatrices
+    {
+      FullMatrix<double>  mass, stiffness; // mass lumped if asked for
+      std::vector<double> lumped_mass;     // row sums of the consistent mass
+    };
+    std::map<unsigned int, CellMatrices> matrices_of_level;
+    const CellMatrices &
+    cell_matrices(
+      const typename DoFHandler<dim>::active_cell_iterator &cell) const
+    {
+      return matrices_of_level.at(cell->level());
+    }
+    /// The hanging-node constraints alone (empty on a uniform mesh), to
+    /// tell a hanging row's share of the balance to its parents.
+    AffineConstraints<double> hanging;
+    /// Add @p value of row @p dof to the balance's @p constrained (pressure
+    /// sides) or @p free sum; a hanging row's value goes to its parents.
+    void
+    add_to_balance(const types::global_dof_index dof,
+                   const double                  value,
+                   double                       &constrained,
+                   double                       &free) const;
+    std::vector<int> cell_local_indices; // n_dofs_per_cell per owned cell
 
     /// Where the point sources act (their cells' DoFs and shape values).
     std::unique_ptr<PointEvaluator<dim>> source_points;

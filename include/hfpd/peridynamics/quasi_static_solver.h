@@ -43,6 +43,8 @@ namespace hfpd
   template <int dim>
   class NewtonAmgSolver;
   template <int dim>
+  class HangingVertices;
+  template <int dim>
   class AdrSolver;
 
   /// Solves r(u) = F_int(u) + F_p + F_body + F_traction = 0 for the free
@@ -208,10 +210,33 @@ namespace hfpd
       return is_frozen;
     }
 
-    /// Fill the halo entries of @p values (dim per local node) from their
-    /// owners, after the owned entries changed.
+    /// The components whose columns of the tangent are zero: the frozen
+    /// ones but for the hanging vertices', whose values follow their
+    /// parents (set_owned()), dim per local node.
+    const std::vector<bool> &
+    frozen_columns() const
+    {
+      return is_frozen_column;
+    }
+
+    /// After the owned entries of @p values (dim per local node) changed:
+    /// interpolate the owned hanging vertices' from their parents (a graded
+    /// mesh), then fill the halo entries from their owners. Collective.
     void
     set_owned(std::vector<double> &values) const;
+
+    /// The equations of a graded mesh: each hanging vertex's row of the
+    /// owned rows of @p r (dim per local node) added to its parents' rows,
+    /// and zeroed. Nothing on a uniform mesh. Collective.
+    void
+    condense(std::vector<double> &r) const;
+
+    /// The hanging vertices of a graded mesh (null on a uniform one).
+    const HangingVertices<dim> *
+    hanging_vertices() const
+    {
+      return hanging.get();
+    }
 
     const OsbForceState<dim> &
     force_state() const
@@ -292,7 +317,8 @@ namespace hfpd
     double                       s_c;
     std::vector<double>          u, pore_pressure, external;
     BiotCoefficients             biot;
-    std::vector<bool>            is_frozen;
+    std::vector<bool>            is_frozen, is_frozen_column;
+    std::unique_ptr<HangingVertices<dim>> hanging;
     types::global_dof_index      n_frozen_nodes         = 0;
     unsigned int                 tangent_revision_count = 1;
     /// The internal force at the last u residual() evaluated (bitwise the

@@ -67,6 +67,16 @@ namespace hfpd
       return false;
     }
 
+    /// Whether the kind runs on a graded mesh ('Geometry/Far-field
+    /// coarsening levels' > 0): its flow and solid take the hanging-node
+    /// constraints (the Biot coupling matrix Q and the u-p systems do not
+    /// yet).
+    virtual bool
+    accepts_graded_mesh() const
+    {
+      return false;
+    }
+
     /// Whether the scene solves a quasi-static solid (PD nodes everywhere,
     /// QuasiStaticSolver); without one, PD nodes exist only for cracks.
     virtual bool
