@@ -288,6 +288,14 @@ namespace hfpd
         forces.dilatation(u_prescribed, theta);
         forces.internal_force(u_prescribed, theta, force);
       }
+    // The parts of r_0 may cancel to round-off (a uniform pore pressure
+    // on fixed sides: the rows of a hanging vertex's parents cancel only
+    // once condensed); a solve cannot cut that round-off by the tolerance,
+    // so |r_0| is taken no smaller than the parts' round-off over it.
+    double parts2 = 0;
+    for (std::size_t k = 0; k < force.size(); ++k)
+      if (!is_frozen_column[k]) // a hanging row's parts count
+        parts2 += force[k] * force[k] + external[k] * external[k];
     for (std::size_t k = 0; k < force.size(); ++k)
       force[k] += external[k];
     condense(force);
@@ -295,7 +303,11 @@ namespace hfpd
     for (std::size_t k = 0; k < force.size(); ++k)
       if (!is_frozen[k])
         norm2 += force[k] * force[k];
-    return std::sqrt(Utilities::MPI::sum(norm2, solid.communicator()));
+    const auto   comm = solid.communicator();
+    const double round_off =
+      1e-13 * std::sqrt(Utilities::MPI::sum(parts2, comm));
+    return std::max(std::sqrt(Utilities::MPI::sum(norm2, comm)),
+                    round_off / prm.solid.residual_tolerance);
   }
 
   template <int dim>

@@ -131,6 +131,30 @@ main(int argc, char **argv)
             pressure_driven +
               "subsection Peridynamics\n set PD zone = 0.3, 0.4 : 0.7, 0.6"
               "\nend\n");
+  const std::string graded =
+    pressure_driven +
+    "subsection Peridynamics\n set PD zone = 0.3, 0.4 : 0.7, 0.6\nend\n"
+    "subsection Geometry\n set Far-field coarsening levels = 2\nend\n";
+  try_input(log,
+            "graded mesh without a PD zone",
+            pressure_driven + "subsection Geometry\n"
+                              " set Far-field coarsening levels = 2\nend\n");
+  try_input(log,
+            "graded mesh whose far-field cell does not nest in the box",
+            pressure_driven +
+              "subsection Peridynamics\n set PD zone = 0.3, 0.4 : 0.7, 0.6"
+              "\nend\nsubsection Geometry\n"
+              " set Far-field coarsening levels = 3\nend\n");
+  try_input(log,
+            "graded mesh in a two-way pressure-driven scene",
+            graded +
+              "subsection Pressure driven\n set Two-way coupling = true\nend\n");
+  try_input(log,
+            "graded mesh with a traction side",
+            graded + "subsection Solid boundary conditions\n"
+                     " subsection Right\n  set Type = traction\n"
+                     "  set Value = 1e6; 0\n end\nend\n");
+  try_input(log, "graded mesh around the crack (valid)", graded);
   try_input(log,
             "PD zone with the ADR solver",
             pressure_driven +

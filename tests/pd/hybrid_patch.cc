@@ -7,26 +7,44 @@
 // field prescribed on the box's boundary nodes only (the finite element
 // rows need no 2 delta layer), Newton with GMRES reproduces it at every
 // free node; (4) a uniform pore pressure with the boundary fixed leaves
-// u = 0. In 2D and 3D.
+// u = 0. In 2D and 3D, on uniform meshes and on graded ones (issue 15
+// point 2: cells coarsening away from the PD zone, the hanging vertices'
+// rows condensed into their parents').
 #include <deal.II/base/mpi.h>
 
+#include <hfpd/peridynamics/hanging_vertices.h>
 #include <hfpd/peridynamics/quasi_static_solver.h>
 
 #include "../pd_uniform_pressure.h"
 
 using namespace dealii;
 
+/// The box [0, L]^dim, the PD zone, the horizon ratio and the far-field
+/// coarsening levels of one case.
+struct Case
+{
+  double       L;
+  std::string  zone;
+  double       m;
+  unsigned int levels;
+};
+
 template <int dim>
 void
-check(std::ofstream &log, const std::string &volume_correction)
+check(std::ofstream     &log,
+      const std::string &volume_correction,
+      const Case        &c)
 {
   // The PD nodes lie 2 R (R the family radius) inside the box, so that
   // every family member's family is whole.
-  const double      L      = dim == 2 ? 0.48 : 0.4;
-  const std::string lower  = dim == 2 ? "0, 0" : "0, 0, 0";
-  const std::string upper  = dim == 2 ? "0.48, 0.48" : "0.4, 0.4, 0.4";
-  const std::string zone   = dim == 2 ? "0.16, 0.16 : 0.32, 0.34" :
-                                        "0.14, 0.14, 0.14 : 0.26, 0.26, 0.26";
+  const double      L      = c.L;
+  const std::string zone   = c.zone;
+  std::string       lower = "0", upper = std::to_string(L);
+  for (unsigned int d = 1; d < dim; ++d)
+    {
+      lower += ", 0";
+      upper += ", " + std::to_string(L);
+    }
   const std::string u_text = dim == 2 ?
                                "1e-3*x + 4e-4*y; -2e-4*x + 5e-4*y" :
                                "1e-3*x + 4e-4*y; -2e-4*x + 5e-4*y; 3e-4*z";
@@ -51,14 +69,18 @@ check(std::ofstream &log, const std::string &volume_correction)
     "set Dimension = " + std::to_string(dim) +
     "\nsubsection Geometry\n set Lower left corner = " + lower +
     "\n set Upper right corner = " + upper +
-    "\n set Grid spacing dx = 0.02\nend\n"
+    "\n set Grid spacing dx = 0.02\n set Far-field coarsening levels = " +
+    std::to_string(c.levels) + "\nend\n"
     "subsection Material\n set Young's modulus E = 210e9\n"
     " set Poisson's ratio nu = 0.3\nend\n"
     "subsection Solid\n set Residual tolerance = 1e-12\n"
     " set Critical stretch s_c = 1\nend\n"
-    "subsection Peridynamics\n set Volume correction = " +
+    "subsection Peridynamics\n set Horizon ratio m = " + std::to_string(c.m) +
+    "\n set Volume correction = " +
     volume_correction + "\n set PD zone = " + zone + "\nend\n";
-  const std::string name = std::to_string(dim) + "D, " + volume_correction;
+  const std::string name =
+    std::to_string(dim) + "D, " + volume_correction +
+    (c.levels > 0 ? ", graded (" + std::to_string(c.levels) + " levels)" : "");
   const double      force_scale = 210e9 * 1e-3 * std::pow(0.02, dim - 1);
   const auto        report =
     [&](const std::string &what, const double value, const double bound) {
@@ -73,9 +95,11 @@ check(std::ofstream &log, const std::string &volume_correction)
     std::size_t                    n_pd = 0, n_fe = 0;
     for (std::size_t i = 0; i < solid.n_owned_nodes(); ++i)
       (solid.peridynamic[i] ? n_pd : n_fe) += 1;
+    const hfpd::HangingVertices<dim> hanging(solid);
     log << name << ": " << Utilities::MPI::sum(n_pd, MPI_COMM_WORLD)
         << " PD nodes, " << Utilities::MPI::sum(n_fe, MPI_COMM_WORLD)
-        << " finite element vertices" << std::endl;
+        << " finite element vertices (" << hanging.n_global_hanging()
+        << " hanging)" << std::endl;
     const auto rows = [&](const auto &field, const bool skip_boundary) {
       std::vector<double> u(dim * solid.n_local_nodes()), theta, f;
       for (std::size_t k = 0; k < solid.n_local_nodes(); ++k)
@@ -86,6 +110,7 @@ check(std::ofstream &log, const std::string &volume_correction)
         }
       forces.dilatation(u, theta);
       forces.internal_force(u, theta, f);
+      hanging.condense(f);
       double worst_pd = 0, worst_fe = 0;
       for (std::size_t i = 0; i < solid.n_owned_nodes(); ++i)
         {
@@ -162,7 +187,11 @@ main(int argc, char **argv)
 {
   Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
   std::ofstream                   &log = initlog();
-  check<2>(log, "none");
-  check<2>(log, "partial volume");
-  check<3>(log, "none");
+  const Case plane{0.48, "0.16, 0.16 : 0.32, 0.34", 3, 0};
+  const Case graded_plane{0.96, "0.40, 0.40 : 0.56, 0.58", 3, 2};
+  check<2>(log, "none", plane);
+  check<2>(log, "partial volume", plane);
+  check<2>(log, "partial volume", graded_plane);
+  check<3>(log, "none", {0.4, "0.14, 0.14, 0.14 : 0.26, 0.26, 0.26", 3, 0});
+  check<3>(log, "none", {0.64, "0.24, 0.24, 0.24 : 0.40, 0.40, 0.40", 2, 2});
 }
