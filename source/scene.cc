@@ -483,7 +483,7 @@ namespace hfpd
     // 'Cells per coarsening level' times h. Cells touching the region are
     // always split, so every vertex in its closure ends up on cells of dx
     // only and none of them hangs.
-    const auto region = fine_region();
+    const auto   region    = fine_region();
     const double tolerance = 1e-8 * dx;
     for (unsigned int level = 0; level < coarsening_levels; ++level)
       {
@@ -499,9 +499,10 @@ namespace hfpd
                 {
                   double g = 0;
                   for (unsigned int d = 0; d < dim; ++d)
-                    g = std::max({g,
-                                  low[d] - box.get_boundary_points().second[d],
-                                  box.get_boundary_points().first[d] - high[d]});
+                    g =
+                      std::max({g,
+                                low[d] - box.get_boundary_points().second[d],
+                                box.get_boundary_points().first[d] - high[d]});
                   gap = std::min(gap, g);
                 }
               if (gap < cells_per_level * h - tolerance)

@@ -131,7 +131,7 @@ namespace hfpd
     /// level'.
     unsigned int coarsening_levels = 0;
     unsigned int cells_per_level   = 2;
-    double                        horizon;
+    double       horizon;
     /// Families hold the nodes within this distance: the horizon, or with
     /// 'Peridynamics/Volume correction = partial volume' every node whose
     /// cell reaches into the horizon ball (delta + sqrt(dim) dx/2).

@@ -12,6 +12,8 @@ namespace hfpd
     : dofs(pressure_dofs)
   {
     owned_displacement = interleaved_owned(dofs.locally_owned_dofs(), dim);
+    if (dofs.get_triangulation().has_hanging_nodes())
+      hanging_rows = std::make_unique<HangingNodeCondensation>(dofs, 1);
   }
 
   template <int dim>
@@ -151,6 +153,8 @@ namespace hfpd
     TrilinosWrappers::MPI::Vector       &change) const
   {
     matrix_qt.vmult(change, du);
+    if (hanging_rows)
+      hanging_rows->condense(change);
   }
 
   template class BiotCouplingMatrix<2>;

@@ -45,6 +45,8 @@ namespace hfpd
     hanging.reinit(relevant);
     DoFTools::make_hanging_node_constraints(dofs, hanging);
     hanging.close();
+    if (dofs.get_triangulation().has_hanging_nodes())
+      hanging_rows = std::make_unique<HangingNodeCondensation>(dofs, 1);
 
     make_constraints(0.);
     // The pattern must allow every constrained DoF's row: build it with
@@ -292,7 +294,7 @@ namespace hfpd
           const double s = p.storage, h = p.permeability / mu_w;
           const double beta = fixed_stress_storage(p);
           // beta_s L (p^{n+1} - p^n): in both A and B.
-          const double beta_s    = stabilisation_coefficient(cell, p);
+          const double beta_s = stabilisation_coefficient(cell, p);
           const auto &[mass, stiffness, lumped] = cell_matrices(cell);
           for (unsigned int i = 0; i < n; ++i)
             for (unsigned int j = 0; j < n; ++j)
@@ -638,6 +640,8 @@ namespace hfpd
       iterate_owned    = fixed_stress_iterate;
       fixed_stress_mass.vmult(fixed_stress_rhs, iterate_owned);
       fixed_stress_rhs.add(-1. / matrix_scale, skeleton_change);
+      if (hanging_rows) // M_beta was assembled without the constraints
+        hanging_rows->condense(fixed_stress_rhs);
       constraints.set_zero(fixed_stress_rhs);
       system_rhs = coupled_rhs;
       system_rhs += fixed_stress_rhs;
@@ -772,7 +776,8 @@ namespace hfpd
     if (hanging.is_constrained(dof))
       {
         // The weights sum to one; the parents of a 2:1 mesh do not hang.
-        for (const auto &[parent, weight] : *hanging.get_constraint_entries(dof))
+        for (const auto &[parent, weight] :
+             *hanging.get_constraint_entries(dof))
           add_to_balance(parent, weight * value, constrained, free);
         return;
       }

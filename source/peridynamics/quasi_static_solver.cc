@@ -220,12 +220,12 @@ namespace hfpd
     std::size_t n_detached = 0;
     for (std::size_t i = 0; i < n_local; ++i)
       {
-        const bool held = anchored[i] > 0 && weak[i] == 0;
+        const bool held  = anchored[i] > 0 && weak[i] == 0;
         const bool hangs = hanging && hanging->hanging()[i];
         for (unsigned int d = 0; d < dim; ++d)
           {
-            const bool fixed = bcs.constrained[dim * i + d] || !held;
-            is_frozen[dim * i + d]        = fixed || hangs;
+            const bool fixed       = bcs.constrained[dim * i + d] || !held;
+            is_frozen[dim * i + d] = fixed || hangs;
             is_frozen_column[dim * i + d] = fixed && !hangs;
           }
         n_detached += (i < n_owned && !held);
@@ -275,10 +275,9 @@ namespace hfpd
         u_prescribed[k] = u[k];
     if (hanging)
       set_owned(u_prescribed);
-    const bool any_prescribed =
-      std::any_of(u_prescribed.begin(), u_prescribed.end(), [](double v) {
-        return v != 0;
-      });
+    const bool any_prescribed = std::any_of(u_prescribed.begin(),
+                                            u_prescribed.end(),
+                                            [](double v) { return v != 0; });
     force.assign(external.size(), 0.);
     // (A local decision: u holds the halo's prescribed values too.)
     if (any_prescribed)

@@ -58,12 +58,10 @@ namespace hfpd
         return true;
       }
 
-      /// One way only: the two-way coupling's Q does not take hanging
-      /// vertices yet.
       bool
       accepts_graded_mesh() const override
       {
-        return !prm.pressure_driven.two_way;
+        return true;
       }
 
       void

@@ -146,9 +146,14 @@ main(int argc, char **argv)
               "\nend\nsubsection Geometry\n"
               " set Far-field coarsening levels = 3\nend\n");
   try_input(log,
-            "graded mesh in a two-way pressure-driven scene",
-            graded +
-              "subsection Pressure driven\n set Two-way coupling = true\nend\n");
+            "graded mesh in a monolithic fluid-driven scene",
+            graded + "subsection Scene\n set Kind = fluid driven\nend\n"
+                     "subsection Injection\n set Points = 0.5, 0.5\n"
+                     " set Rates = 1e-4\nend\n"
+                     "subsection Solid\n"
+                     " set Broken bond pressure = more damaged end\nend\n"
+                     "subsection Fluid driven\n"
+                     " set Coupling scheme = monolithic\nend\n");
   try_input(log,
             "graded mesh with a traction side",
             graded + "subsection Solid boundary conditions\n"

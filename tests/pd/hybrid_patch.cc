@@ -31,14 +31,12 @@ struct Case
 
 template <int dim>
 void
-check(std::ofstream     &log,
-      const std::string &volume_correction,
-      const Case        &c)
+check(std::ofstream &log, const std::string &volume_correction, const Case &c)
 {
   // The PD nodes lie 2 R (R the family radius) inside the box, so that
   // every family member's family is whole.
-  const double      L      = c.L;
-  const std::string zone   = c.zone;
+  const double      L     = c.L;
+  const std::string zone  = c.zone;
   std::string       lower = "0", upper = std::to_string(L);
   for (unsigned int d = 1; d < dim; ++d)
     {
@@ -70,19 +68,20 @@ check(std::ofstream     &log,
     "\nsubsection Geometry\n set Lower left corner = " + lower +
     "\n set Upper right corner = " + upper +
     "\n set Grid spacing dx = 0.02\n set Far-field coarsening levels = " +
-    std::to_string(c.levels) + "\nend\n"
+    std::to_string(c.levels) +
+    "\nend\n"
     "subsection Material\n set Young's modulus E = 210e9\n"
     " set Poisson's ratio nu = 0.3\nend\n"
     "subsection Solid\n set Residual tolerance = 1e-12\n"
     " set Critical stretch s_c = 1\nend\n"
-    "subsection Peridynamics\n set Horizon ratio m = " + std::to_string(c.m) +
-    "\n set Volume correction = " +
-    volume_correction + "\n set PD zone = " + zone + "\nend\n";
+    "subsection Peridynamics\n set Horizon ratio m = " +
+    std::to_string(c.m) + "\n set Volume correction = " + volume_correction +
+    "\n set PD zone = " + zone + "\nend\n";
   const std::string name =
     std::to_string(dim) + "D, " + volume_correction +
     (c.levels > 0 ? ", graded (" + std::to_string(c.levels) + " levels)" : "");
-  const double      force_scale = 210e9 * 1e-3 * std::pow(0.02, dim - 1);
-  const auto        report =
+  const double force_scale = 210e9 * 1e-3 * std::pow(0.02, dim - 1);
+  const auto   report =
     [&](const std::string &what, const double value, const double bound) {
       log << "  " << what << " = " << std::scientific << std::setprecision(0)
           << (value < bound ? 0. : value) << std::defaultfloat
@@ -187,7 +186,7 @@ main(int argc, char **argv)
 {
   Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
   std::ofstream                   &log = initlog();
-  const Case plane{0.48, "0.16, 0.16 : 0.32, 0.34", 3, 0};
+  const Case                       plane{0.48, "0.16, 0.16 : 0.32, 0.34", 3, 0};
   const Case graded_plane{0.96, "0.40, 0.40 : 0.56, 0.58", 3, 2};
   check<2>(log, "none", plane);
   check<2>(log, "partial volume", plane);

@@ -20,8 +20,10 @@
 #include <deal.II/lac/trilinos_vector.h>
 
 #include <hfpd/coupling/damage_permeability_coupling.h>
+#include <hfpd/linear_algebra/hanging_node_condensation.h>
 
 #include <functional>
+#include <memory>
 #include <vector>
 
 namespace hfpd
@@ -95,7 +97,9 @@ namespace hfpd
     }
 
     /// @p volume_change = Q^T @p du: per pressure DoF, the fluid volume the
-    /// skeleton's deformation @p du takes up, int alpha N_i div du.
+    /// skeleton's deformation @p du takes up, int alpha N_i div du. On a
+    /// graded mesh @p du is conforming (its hanging entries interpolated)
+    /// and the rows are condensed, P^T Q^T du, with zero hanging rows.
     void
     volume_change(const TrilinosWrappers::MPI::Vector &du,
                   TrilinosWrappers::MPI::Vector       &volume_change) const;
@@ -105,6 +109,8 @@ namespace hfpd
     IndexSet                       owned_displacement;
     TrilinosWrappers::SparseMatrix matrix_qt, matrix_q;
     bool                           has_pattern = false;
+    /// The hanging-node rows of a graded mesh (null on a uniform one).
+    std::unique_ptr<HangingNodeCondensation> hanging_rows;
     // Per active cell: the Biot coefficient Q was last assembled with, and
     // the element matrix without it (computed once: building FEValues for
     // every cell at every step was 16 % of Ex. 5's run time).

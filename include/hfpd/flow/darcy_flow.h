@@ -25,6 +25,7 @@
 #include <deal.II/lac/trilinos_vector.h>
 
 #include <hfpd/coupling/damage_permeability_coupling.h>
+#include <hfpd/linear_algebra/hanging_node_condensation.h>
 #include <hfpd/parameters.h>
 #include <hfpd/point_evaluator.h>
 #include <hfpd/scene.h>
@@ -292,15 +293,17 @@ namespace hfpd
       return matrices_of_level.at(cell->level());
     }
     /// The hanging-node constraints alone (empty on a uniform mesh), to
-    /// tell a hanging row's share of the balance to its parents.
-    AffineConstraints<double> hanging;
+    /// tell a hanging row's share of the balance to its parents, and the
+    /// condensation of rows assembled without them (null when uniform).
+    AffineConstraints<double>                hanging;
+    std::unique_ptr<HangingNodeCondensation> hanging_rows;
     /// Add @p value of row @p dof to the balance's @p constrained (pressure
     /// sides) or @p free sum; a hanging row's value goes to its parents.
     void
-    add_to_balance(const types::global_dof_index dof,
-                   const double                  value,
-                   double                       &constrained,
-                   double                       &free) const;
+                     add_to_balance(const types::global_dof_index dof,
+                                    const double                  value,
+                                    double                       &constrained,
+                                    double                       &free) const;
     std::vector<int> cell_local_indices; // n_dofs_per_cell per owned cell
 
     /// Where the point sources act (their cells' DoFs and shape values).

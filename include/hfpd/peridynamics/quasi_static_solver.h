@@ -310,17 +310,17 @@ namespace hfpd
     void
     update_frozen();
 
-    PeridynamicSolid<dim>       &solid;
-    const Parameters            &prm;
-    OsbForceState<dim>           forces;
-    SolidBoundaryConditions<dim> bcs;
-    double                       s_c;
-    std::vector<double>          u, pore_pressure, external;
-    BiotCoefficients             biot;
-    std::vector<bool>            is_frozen, is_frozen_column;
+    PeridynamicSolid<dim>                &solid;
+    const Parameters                     &prm;
+    OsbForceState<dim>                    forces;
+    SolidBoundaryConditions<dim>          bcs;
+    double                                s_c;
+    std::vector<double>                   u, pore_pressure, external;
+    BiotCoefficients                      biot;
+    std::vector<bool>                     is_frozen, is_frozen_column;
     std::unique_ptr<HangingVertices<dim>> hanging;
-    types::global_dof_index      n_frozen_nodes         = 0;
-    unsigned int                 tangent_revision_count = 1;
+    types::global_dof_index               n_frozen_nodes         = 0;
+    unsigned int                          tangent_revision_count = 1;
     /// The internal force at the last u residual() evaluated (bitwise the
     /// same u, and no bond broken since): a coupling iteration asks for the
     /// residual at the u the previous solve ended with, under a new pore
