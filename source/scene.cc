@@ -437,20 +437,18 @@ namespace hfpd
 
   template <int dim>
   double
-  Scene<dim>::distance_to_fine_region(const Point<dim> &p) const
+  Scene<dim>::gap_to_fine_region(const Point<dim> &a,
+                                 const Point<dim> &b) const
   {
-    double distance = std::numeric_limits<double>::max();
+    double gap = std::numeric_limits<double>::max();
     for (const auto &[low, high] : fine_region())
       {
-        double gap2 = 0;
+        double g = -std::numeric_limits<double>::max();
         for (unsigned int d = 0; d < dim; ++d)
-          {
-            const double gap = std::max({0., low[d] - p[d], p[d] - high[d]});
-            gap2 += gap * gap;
-          }
-        distance = std::min(distance, std::sqrt(gap2));
+          g = std::max({g, low[d] - b[d], a[d] - high[d]});
+        gap = std::min(gap, g);
       }
-    return distance;
+    return gap;
   }
 
   template <int dim>
@@ -479,11 +477,9 @@ namespace hfpd
     tria.refine_global(refinements);
 
     // Ring by ring: a cell of side h is split while its gap to the fine
-    // region (the largest per-axis gap between the two boxes) is below
-    // 'Cells per coarsening level' times h. Cells touching the region are
-    // always split, so every vertex in its closure ends up on cells of dx
-    // only and none of them hangs.
-    const auto   region    = fine_region();
+    // region is below 'Cells per coarsening level' times h. Cells touching
+    // the region are always split, so every vertex in its closure ends up
+    // on cells of dx only and none of them hangs.
     const double tolerance = 1e-8 * dx;
     for (unsigned int level = 0; level < coarsening_levels; ++level)
       {
@@ -494,17 +490,9 @@ namespace hfpd
               const double h   = box.side_length(0);
               if (h < 1.5 * dx)
                 continue;
-              double gap = std::numeric_limits<double>::max();
-              for (const auto &[low, high] : region)
-                {
-                  double g = 0;
-                  for (unsigned int d = 0; d < dim; ++d)
-                    g =
-                      std::max({g,
-                                low[d] - box.get_boundary_points().second[d],
-                                box.get_boundary_points().first[d] - high[d]});
-                  gap = std::min(gap, g);
-                }
+              const double gap = gap_to_fine_region(
+                box.get_boundary_points().first,
+                box.get_boundary_points().second);
               if (gap < cells_per_level * h - tolerance)
                 cell->set_refine_flag();
             }

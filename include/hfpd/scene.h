@@ -49,9 +49,10 @@ namespace hfpd
     std::vector<std::pair<Point<dim>, Point<dim>>>
     fine_region() const;
 
-    /// The distance from @p p to the fine region (0 inside).
+    /// The largest per-axis gap between the box [@p a, @p b] and the
+    /// nearest box of the fine region: <= 0 where they touch or overlap.
     double
-    distance_to_fine_region(const Point<dim> &p) const;
+    gap_to_fine_region(const Point<dim> &a, const Point<dim> &b) const;
 
     bool
     contains(const Point<dim> &p, const double tolerance = 1e-10) const;

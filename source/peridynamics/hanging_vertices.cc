@@ -22,7 +22,8 @@ namespace hfpd
         if (!condensation.hangs(g))
           continue;
         flag[i] = 1;
-        if (solid.scene_of().distance_to_fine_region(solid.position[i]) <
+        const auto &x = solid.position[i];
+        if (solid.scene_of().gap_to_fine_region(x, x) <
             1e-8 * solid.scene_of().dx)
           {
             std::ostringstream message;
