@@ -437,8 +437,7 @@ namespace hfpd
 
   template <int dim>
   double
-  Scene<dim>::gap_to_fine_region(const Point<dim> &a,
-                                 const Point<dim> &b) const
+  Scene<dim>::gap_to_fine_region(const Point<dim> &a, const Point<dim> &b) const
   {
     double gap = std::numeric_limits<double>::max();
     for (const auto &[low, high] : fine_region())
@@ -490,9 +489,9 @@ namespace hfpd
               const double h   = box.side_length(0);
               if (h < 1.5 * dx)
                 continue;
-              const double gap = gap_to_fine_region(
-                box.get_boundary_points().first,
-                box.get_boundary_points().second);
+              const double gap =
+                gap_to_fine_region(box.get_boundary_points().first,
+                                   box.get_boundary_points().second);
               if (gap < cells_per_level * h - tolerance)
                 cell->set_refine_flag();
             }

@@ -21,7 +21,7 @@ namespace hfpd
         row[i]       = dim * (g - first);
         if (!condensation.hangs(g))
           continue;
-        flag[i] = 1;
+        flag[i]       = 1;
         const auto &x = solid.position[i];
         if (solid.scene_of().gap_to_fine_region(x, x) <
             1e-8 * solid.scene_of().dx)

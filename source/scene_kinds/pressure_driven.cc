@@ -58,12 +58,6 @@ namespace hfpd
         return true;
       }
 
-      bool
-      accepts_graded_mesh() const override
-      {
-        return true;
-      }
-
       void
       setup(SceneFields<dim> &f) override
       {

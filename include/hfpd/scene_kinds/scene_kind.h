@@ -68,13 +68,13 @@ namespace hfpd
     }
 
     /// Whether the kind runs on a graded mesh ('Geometry/Far-field
-    /// coarsening levels' > 0): its flow and solid take the hanging-node
-    /// constraints (the Biot coupling matrix Q and the u-p systems do not
-    /// yet).
+    /// coarsening levels' > 0, which needs a PD zone): its flow, solid and
+    /// Biot coupling rows take the hanging-node constraints wherever it
+    /// takes a hybrid solid, but for the monolithic u-p step.
     virtual bool
     accepts_graded_mesh() const
     {
-      return false;
+      return accepts_hybrid_solid();
     }
 
     /// Whether the scene solves a quasi-static solid (PD nodes everywhere,
