@@ -7,7 +7,7 @@
 # exponents over 2-10 s; advance events), its wall time and the figures of
 # l(t), CMOD(t) and p_inj(t) against that solution (doc/figures/kgd_*.png).
 # About 10 minutes at dt = 1e-2 s, 1.5 hours at 1e-3 s.
-# Usage (after scripts/hfpd.sh builds hfpd):
+# Usage (after scripts/hfpd.sh builds hfpd; NP=1 for one rank):
 #   bash scripts/verify_kgd.sh [DT ...]
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -15,13 +15,14 @@ export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 out=hfpd-results/verify_kgd
 mkdir -p "$out"
 hfpd=${HFPD:-./build/hfpd}
+np=${NP:-2} # ranks
 steps=("$@")
 [ ${#steps[@]} -gt 0 ] || steps=(1e-2)
 runs=()
 for dt in "${steps[@]}"; do
   dir=$out/dt$dt
   start=$(date +%s)
-  mpirun -np 2 "$hfpd" prm/kgd.prm --set "Time/Time step = $dt" \
+  mpirun -np "$np" "$hfpd" prm/kgd.prm --set "Time/Time step = $dt" \
     --set "Output/Write VTU = false" \
     --set "Scene/Output directory = $dir" > "$dir.log" 2>&1
   echo "dt = $dt s: wall $(($(date +%s) - start)) s"

@@ -174,6 +174,13 @@ namespace hfpd
                                         StepResult<dim> &result)
   {
     result.columns = kind->step_columns(time.current());
+    if (scene.grows_zone() && quasi_static)
+      {
+        result.columns.emplace_back(
+          "pd_nodes", double(quasi_static->n_peridynamic_nodes()));
+        result.columns.emplace_back("pd_nodes_switched",
+                                    double(quasi_static->n_switched()));
+      }
     output->record_step(time.step_number(), time.current(), dt, result);
     output->record_samples(time);
     if (check)
@@ -191,7 +198,10 @@ namespace hfpd
   {
     Timer wall;
     setup();
-    output->open(prm_handler, kind->statistics_columns(), check != nullptr);
+    auto columns = kind->statistics_columns();
+    if (scene.grows_zone() && quasi_static)
+      columns.insert(columns.end(), {"pd_nodes", "pd_nodes_switched"});
+    output->open(prm_handler, columns, check != nullptr);
     print_banner();
 
     TimeGrid   time(prm, check ? check->stop_times() : std::vector<double>());
@@ -259,6 +269,11 @@ namespace hfpd
     kind->print_summary(pcout);
     if (quasi_static && quasi_static->has_rigid_plate())
       print_plate_summary(time.current());
+    if (scene.grows_zone() && quasi_static)
+      pcout << "PD zone: " << quasi_static->n_switched()
+            << " finite element vertices became PD nodes; "
+            << quasi_static->n_peridynamic_nodes() << " PD nodes at the end"
+            << std::endl;
     print_timing(wall.wall_time());
   }
 

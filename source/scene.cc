@@ -172,6 +172,7 @@ namespace hfpd
     natural_cracks =
       parse_cracks(prm.cracks.natural_cracks, "Cracks/Natural cracks");
 
+    zone_growth_margin = prm.peridynamics.zone_growth_margin;
     parse_pd_zone(prm.peridynamics.pd_zone);
 
     coarsening_levels = g.coarsening_levels;
@@ -420,15 +421,15 @@ namespace hfpd
 
   template <int dim>
   std::vector<std::pair<Point<dim>, Point<dim>>>
-  Scene<dim>::fine_region() const
+  Scene<dim>::widened_zone(const double width) const
   {
     std::vector<std::pair<Point<dim>, Point<dim>>> region;
     for (auto [low, high] : pd_zone)
       {
         for (unsigned int d = 0; d < dim; ++d)
           {
-            low[d]  = std::max(lower_left[d], low[d] - 2 * horizon);
-            high[d] = std::min(upper_right[d], high[d] + 2 * horizon);
+            low[d]  = std::max(lower_left[d], low[d] - width);
+            high[d] = std::min(upper_right[d], high[d] + width);
           }
         region.emplace_back(low, high);
       }
@@ -550,6 +551,11 @@ namespace hfpd
                            "' leaves the domain.");
         pd_zone.emplace_back(low, high);
       }
+    if (grows_zone() && pd_zone.empty())
+      throw InputError("entry 'Peridynamics/PD zone growth margin' = " +
+                       to_string(zone_growth_margin) +
+                       " needs a PD zone to grow: set 'Peridynamics/PD "
+                       "zone', or set the margin to 0.");
     // Only bonds between PD nodes break, and a crack cuts every bond across
     // it: so the nodes within delta of a crack must be PD ones, in one box.
     for (const auto *cracks : {&initial_cracks, &natural_cracks})
@@ -558,7 +564,9 @@ namespace hfpd
           if (pd_zone.empty())
             break;
           bool held = false;
-          for (const auto &[low, high] : pd_zone)
+          // A growing zone takes in the cracks of its margin before the
+          // first solve (their nodes have damage).
+          for (const auto &[low, high] : growth_region())
             {
               bool inside = true;
               // (Where the crack meets the domain's side, the box's side
@@ -580,7 +588,11 @@ namespace hfpd
               to_string(crack.a[1]) + ") to (" + to_string(crack.b[0]) + ", " +
               to_string(crack.b[1]) +
               ") is not inside one box with a horizon (" + to_string(horizon) +
-              " m) to spare on every side: its bonds must be PD ones.");
+              " m) to spare on every side" +
+              (grows_zone() ? " (the box widened by 'Peridynamics/PD zone "
+                              "growth margin')" :
+                              "") +
+              ": its bonds must be PD ones.");
         }
   }
 

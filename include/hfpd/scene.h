@@ -44,10 +44,13 @@ namespace hfpd
     }
 
     /// The region of cells of size dx on a graded mesh: the PD zone's
-    /// boxes widened by 2 delta (each family member of a PD node has its
-    /// whole family there), clipped to the domain.
+    /// boxes widened by its growth margin and 2 delta (each family member
+    /// of a PD node has its whole family there), clipped to the domain.
     std::vector<std::pair<Point<dim>, Point<dim>>>
-    fine_region() const;
+    fine_region() const
+    {
+      return widened_zone(zone_growth_margin + 2 * horizon);
+    }
 
     /// The largest per-axis gap between the box [@p a, @p b] and the
     /// nearest box of the fine region: <= 0 where they touch or overlap.
@@ -71,6 +74,22 @@ namespace hfpd
     /// zone', or anywhere when it names none.
     bool
     is_peridynamic(const Point<dim> &p) const;
+
+    /// Whether the PD zone grows with the crack ('Peridynamics/PD zone
+    /// growth margin' > 0).
+    bool
+    grows_zone() const
+    {
+      return zone_growth_margin > 0;
+    }
+
+    /// Where the zone may grow: its boxes widened by the margin, clipped
+    /// to the domain.
+    std::vector<std::pair<Point<dim>, Point<dim>>>
+    growth_region() const
+    {
+      return widened_zone(zone_growth_margin);
+    }
 
     /// Whether some vertices are finite element ones (a hybrid solid).
     bool
@@ -142,10 +161,12 @@ namespace hfpd
     bool partial_volumes = false;
     /// The boxes of 'Peridynamics/PD zone' (empty: PD everywhere).
     std::vector<std::pair<Point<dim>, Point<dim>>> pd_zone;
-    std::vector<LineSegment>                       initial_cracks;
-    std::vector<LineSegment>                       natural_cracks;
-    std::array<FlowSide, 2 * dim>                  flow_sides;
-    std::array<SolidSide, 2 * dim>                 solid_sides;
+    /// 'Peridynamics/PD zone growth margin' (0: the zone does not grow).
+    double                         zone_growth_margin = 0;
+    std::vector<LineSegment>       initial_cracks;
+    std::vector<LineSegment>       natural_cracks;
+    std::array<FlowSide, 2 * dim>  flow_sides;
+    std::array<SolidSide, 2 * dim> solid_sides;
     /// Displacement conditions act on the nodes within this distance of
     /// their side (0: the boundary nodes).
     double solid_layer_thickness = 0;
@@ -172,6 +193,11 @@ namespace hfpd
     std::vector<SampleLine>            sample_lines;
 
   private:
+    /// The PD zone's boxes widened by @p width on every side, clipped to
+    /// the domain.
+    std::vector<std::pair<Point<dim>, Point<dim>>>
+    widened_zone(const double width) const;
+
     /// Parse and check 'Peridynamics/PD zone' against the box, the horizon
     /// and the cracks (which must be parsed first).
     void

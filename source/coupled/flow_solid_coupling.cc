@@ -210,10 +210,10 @@ namespace hfpd
         // between two initial guesses at tolerance 1e-6).
         if (converged && report.solid.residual <= prm.solid.residual_tolerance)
           {
-            const auto broken = solid.break_bonds();
-            if (broken == 0)
+            const auto changes = solid.break_bonds();
+            if (!changes.changed())
               break;
-            report.solid.bonds_broken += broken;
+            report.solid.bonds_broken += changes.bonds_broken;
             report.solid.frozen_nodes = solid.n_frozen();
             if (++rounds >= prm.solid.max_cascade_rounds)
               {

@@ -451,10 +451,10 @@ namespace hfpd
           {
             if (!options.breaks_bonds)
               break;
-            const auto broken = solid.break_bonds();
-            if (broken == 0)
+            const auto changes = solid.break_bonds();
+            if (!changes.changed())
               break;
-            report.bonds_broken += broken;
+            report.bonds_broken += changes.bonds_broken;
             if (++report.cascade_rounds >= prm.solid.max_cascade_rounds)
               {
                 report.cascade_capped = true;

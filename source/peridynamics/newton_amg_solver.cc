@@ -102,7 +102,8 @@ namespace hfpd
       for (unsigned int e = 0; e < dim; ++e)
         local_column[dim * k + e] =
           K.LCID(static_cast<int>(dim * solid.global_index[k] + e));
-    has_pattern = true;
+    has_pattern           = true;
+    pattern_zone_revision = problem.zone_revision();
   }
 
   // The pattern is fixed, so the values are written straight into the rows
@@ -272,10 +273,12 @@ namespace hfpd
     result.residual = problem.residual(u, r);
     while (result.residual > tol * scale)
       {
-        if (!has_pattern)
+        // A grown PD zone has wider rows.
+        if (!has_pattern || pattern_zone_revision != problem.zone_revision())
           {
             const auto scope =
               section(problem.timer(), "solid: tangent pattern");
+            amg.reset(); // it refers to the old matrix
             make_pattern();
             // The pattern's rows were many small blocks, now free but kept
             // by malloc; hand them back before ML allocates its hierarchy,

@@ -34,6 +34,8 @@ namespace hfpd
     , c(dilatation_coefficient(dim, E, nu))
     , d(dim)
     , solid(solid)
+    , youngs_modulus(E)
+    , poissons_ratio(nu)
   {
     const auto &bonds = solid.families();
     m.assign(solid.n_family_nodes(), 0.);
@@ -43,12 +45,21 @@ namespace hfpd
           const double length = solid.bond_length(i, k);
           m[i] += bonds.weighted_volume[k] * length * length;
         }
-    if (solid.has_finite_element_nodes())
-      fe_rows = std::make_shared<FiniteElementRows<dim>>(solid, E, nu);
+    update_peridynamic_nodes();
     inv_m.resize(m.size());
     for (std::size_t i = 0; i < m.size(); ++i)
       inv_m[i] = m[i] > 0 ? 1. / m[i] : 0.;
     update_broken_bonds();
+  }
+
+  template <int dim>
+  void
+  OsbForceState<dim>::update_peridynamic_nodes()
+  {
+    if (solid.has_finite_element_nodes())
+      fe_rows = std::make_shared<FiniteElementRows<dim>>(solid,
+                                                         youngs_modulus,
+                                                         poissons_ratio);
   }
 
   template <int dim>

@@ -346,6 +346,19 @@ namespace hfpd
   }
 
   template <int dim>
+  double
+  PeridynamicSolid<dim>::largest_intact_stretch_of(
+    const std::size_t          i,
+    const std::vector<double> &u) const
+  {
+    double largest = -1;
+    for (auto k = bonds.offsets[i]; k < bonds.offsets[i + 1]; ++k)
+      if (!bonds.broken[k])
+        largest = std::max(largest, bond_stretch(i, k, u));
+    return largest;
+  }
+
+  template <int dim>
   typename PeridynamicSolid<dim>::BondStretch
   PeridynamicSolid<dim>::largest_intact_stretch(
     const std::vector<double> &u) const

@@ -2,6 +2,7 @@
 #include <hfpd/peridynamics/adr_solver.h>
 #include <hfpd/peridynamics/hanging_vertices.h>
 #include <hfpd/peridynamics/newton_amg_solver.h>
+#include <hfpd/peridynamics/peridynamic_zone_growth.h>
 #include <hfpd/peridynamics/quasi_static_solver.h>
 #include <hfpd/timer_section.h>
 
@@ -63,6 +64,17 @@ namespace hfpd
                     0.); // residual() before a solve
     if (solid.scene_of().is_graded())
       hanging = std::make_unique<HangingVertices<dim>>(solid);
+    if (solid.scene_of().grows_zone())
+      {
+        // The cracks in the margin have damage already: their nodes turn
+        // PD before the first solve.
+        growth           = std::make_unique<PeridynamicZoneGrowth<dim>>(solid,
+                                                              prm.peridynamics,
+                                                              s_c);
+        n_switched_nodes = growth->grow(u, 0, 0);
+        if (n_switched_nodes > 0)
+          forces.update_peridynamic_nodes();
+      }
     if (prm.solid.solver == SolidSolver::adr)
       adr = std::make_unique<AdrSolver<dim>>(*this);
     else
@@ -315,6 +327,8 @@ namespace hfpd
                                      const double       t,
                                      const double       reduction)
   {
+    last_step          = step;
+    last_time          = t;
     const double scale = update_loads(t);
     Report       report;
     report.solves = 1;
@@ -428,23 +442,35 @@ namespace hfpd
   }
 
   template <int dim>
-  types::global_dof_index
+  typename QuasiStaticSolver<dim>::CascadeRound
   QuasiStaticSolver<dim>::break_bonds()
   {
-    types::global_dof_index broken;
+    CascadeRound round;
     {
-      const auto scope = section(timer_output, "solid: bond breaking");
-      broken           = solid.break_bonds(u, s_c);
+      const auto scope   = section(timer_output, "solid: bond breaking");
+      round.bonds_broken = solid.break_bonds(u, s_c);
     }
-    if (broken > 0)
+    if (round.bonds_broken > 0)
+      forces.update_broken_bonds();
+    if (growth)
       {
-        forces.update_broken_bonds();
+        const auto scope     = section(timer_output, "solid: PD zone growth");
+        round.nodes_switched = growth->grow(u, last_step, last_time);
+        if (round.nodes_switched > 0)
+          {
+            forces.update_peridynamic_nodes();
+            n_switched_nodes += round.nodes_switched;
+            ++zone_revision_count;
+          }
+      }
+    if (round.changed())
+      {
         cache_valid = false;
         ++tangent_revision_count;
         const auto scope = section(timer_output, "solid: detached nodes");
         update_frozen();
       }
-    return broken;
+    return round;
   }
 
   template <int dim>
@@ -458,10 +484,10 @@ namespace hfpd
         total.solves += once.solves;
         total.iterations += once.iterations;
         total.linear_iterations += once.linear_iterations;
-        total.residual                       = once.residual;
-        const types::global_dof_index broken = break_bonds();
-        total.bonds_broken += broken;
-        if (broken == 0)
+        total.residual     = once.residual;
+        const auto changes = break_bonds();
+        total.bonds_broken += changes.bonds_broken;
+        if (!changes.changed())
           break;
         if (round + 1 >= prm.solid.max_cascade_rounds)
           {

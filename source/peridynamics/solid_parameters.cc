@@ -46,6 +46,30 @@ namespace hfpd
       "a horizon to spare, and be at least 2 delta wide. Empty: PD in the "
       "whole box.",
       Anything());
+    prm.add_parameter(
+      "PD zone growth margin",
+      zone_growth_margin,
+      "How far the PD zone may grow beyond its boxes [m]; 0: it stays as "
+      "given. With a margin, the cells of size dx cover the boxes widened "
+      "by the margin and 2 delta, and after each converged solid solve a "
+      "finite element vertex becomes a PD node once it lies within 'PD "
+      "zone growth radius' horizons of a node that has damage or an intact "
+      "bond stretched beyond 'PD zone growth stretch' s_c (the zone grows by "
+      "boxes around such nodes; the solid is solved again when it grew). A "
+      "zone that would grow beyond the margin stops the run (the mesh is "
+      "not refined during a run yet).",
+      Double(0));
+    prm.add_parameter("PD zone growth radius",
+                      zone_growth_radius,
+                      "The half-width, in horizons, of the box around a "
+                      "node that calls for growth whose vertices become PD.",
+                      Double(1, 20));
+    prm.add_parameter("PD zone growth stretch",
+                      zone_growth_stretch,
+                      "A node calls for growth when its damage is above "
+                      "zero or one of its intact bonds is stretched beyond "
+                      "this fraction of s_c.",
+                      Double(0.01, 1));
     prm.leave_subsection();
   }
 

@@ -1,6 +1,8 @@
 #include <hfpd/errors.h>
 #include <hfpd/scene_kinds/scene_kind.h>
 
+#include <sstream>
+
 namespace hfpd
 {
   template <int dim>
@@ -56,6 +58,15 @@ namespace hfpd
         "': scene kind '" + prm.scene.kind +
         "' cannot take a hybrid solid (it is available in 'flow only', "
         "'pressure driven' and 'fluid driven' scenes); leave the entry empty for PD everywhere.");
+    if (scene.grows_zone() && !needs_solid())
+      {
+        std::ostringstream s;
+        s << "entry 'Peridynamics/PD zone growth margin' = "
+          << scene.zone_growth_margin << ": scene kind '" << prm.scene.kind
+          << "' solves no solid, whose stretch and damage would grow the "
+             "zone; set the margin to 0.";
+        throw InputError(s.str());
+      }
     if (scene.is_graded() && !accepts_graded_mesh())
       throw InputError(
         "entry 'Geometry/Far-field coarsening levels' = " +

@@ -161,6 +161,37 @@ main(int argc, char **argv)
                      "  set Value = 1e6; 0\n end\nend\n");
   try_input(log, "graded mesh around the crack (valid)", graded);
   try_input(log,
+            "PD zone growth without a PD zone",
+            pressure_driven + "subsection Peridynamics
+"
+                              " set PD zone growth margin = 0.1
+end
+");
+  try_input(log,
+            "PD zone growth in a scene kind without a solid",
+            "subsection Peridynamics
+ set PD zone = 0.3, 0.4 : 0.7, 0.6
+"
+            " set PD zone growth margin = 0.1
+end
+");
+  try_input(log,
+            "PD zone growth with a negative margin",
+            pressure_driven +
+              "subsection Peridynamics
+ set PD zone = 0.3, 0.4 : 0.7, 0.6"
+              "
+ set PD zone growth margin = -0.1
+end
+");
+  try_input(log,
+            "PD zone growth around the crack on a graded mesh (valid)",
+            graded + "subsection Peridynamics
+"
+                     " set PD zone growth margin = 0.1
+end
+");
+  try_input(log,
             "PD zone with the ADR solver",
             pressure_driven +
               "subsection Peridynamics\n set PD zone = 0.2, 0.2 : 0.8, 0.8"

@@ -73,6 +73,8 @@ namespace hfpd
     /// column numbering, -1 where node k couples to no owned node.
     std::vector<int> local_column;
     bool             has_pattern = false;
+    /// QuasiStaticSolver::zone_revision() of the pattern.
+    unsigned int pattern_zone_revision = 0;
   };
 } // namespace hfpd
 

@@ -53,6 +53,11 @@ namespace hfpd
     void
     update_broken_bonds();
 
+    /// Rebuild the finite element vertices' rows after some of them became
+    /// PD nodes (PeridynamicZoneGrowth).
+    void
+    update_peridynamic_nodes();
+
     /// Dilatation theta of the nodes with families, from @p u (dim values
     /// per local node, halo filled).
     void
@@ -173,6 +178,7 @@ namespace hfpd
     }
 
     const PeridynamicSolid<dim> &solid;
+    const double                 youngs_modulus, poissons_ratio;
     /// The finite element vertices' rows; null when every node is PD.
     std::shared_ptr<const FiniteElementRows<dim>> fe_rows;
     std::vector<double>                           m, inv_m;

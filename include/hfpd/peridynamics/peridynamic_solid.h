@@ -68,6 +68,12 @@ namespace hfpd
     BondStretch
     largest_intact_stretch(const std::vector<double> &u) const;
 
+    /// The largest stretch of local node @p i's intact bonds under @p u,
+    /// finite element ends included (-1 without intact bonds).
+    double
+    largest_intact_stretch_of(const std::size_t          i,
+                              const std::vector<double> &u) const;
+
     /// Copy the owned nodes' displacement into the particle properties.
     void
     copy_displacement_to_particles(const std::vector<double> &u);

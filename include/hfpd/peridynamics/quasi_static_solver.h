@@ -46,6 +46,8 @@ namespace hfpd
   class HangingVertices;
   template <int dim>
   class AdrSolver;
+  template <int dim>
+  class PeridynamicZoneGrowth;
 
   /// Solves r(u) = F_int(u) + F_p + F_body + F_traction = 0 for the free
   /// displacement components, then breaks the bonds stretched beyond s_c
@@ -126,11 +128,52 @@ namespace hfpd
                            const double       t,
                            const double       reduction = 0);
 
+    /// What one round of the cascade changed.
+    struct CascadeRound
+    {
+      types::global_dof_index bonds_broken   = 0;
+      types::global_dof_index nodes_switched = 0; // finite element to PD
+      bool
+      changed() const
+      {
+        return bonds_broken > 0 || nodes_switched > 0;
+      }
+    };
+
     /// One round of the cascade on the current state: break the bonds over
-    /// s_c, then update the forces, the tangent and the frozen nodes.
-    /// Returns the bonds broken.
-    types::global_dof_index
+    /// s_c, grow the PD zone ('Peridynamics/PD zone growth margin'), then
+    /// update the forces, the tangent and the frozen nodes. The state needs
+    /// another solve when the round changed() it.
+    CascadeRound
     break_bonds();
+
+    /// The finite element vertices that have become PD nodes so far, and
+    /// the PD nodes now, over all ranks.
+    types::global_dof_index
+    n_switched() const
+    {
+      return n_switched_nodes;
+    }
+    types::global_dof_index
+    n_peridynamic_nodes() const
+    {
+      return solid.n_global_peridynamic_nodes();
+    }
+
+    /// The growth of the PD zone (null when it does not grow).
+    const PeridynamicZoneGrowth<dim> *
+    zone_growth() const
+    {
+      return growth.get();
+    }
+
+    /// Counts the changes of the PD zone (starts at 0): the tangent's
+    /// pattern changes with it.
+    unsigned int
+    zone_revision() const
+    {
+      return zone_revision_count;
+    }
 
     /// Displacement of the local nodes (dim per node, halo filled).
     const std::vector<double> &
@@ -310,17 +353,24 @@ namespace hfpd
     void
     update_frozen();
 
-    PeridynamicSolid<dim>                &solid;
-    const Parameters                     &prm;
-    OsbForceState<dim>                    forces;
-    SolidBoundaryConditions<dim>          bcs;
-    double                                s_c;
-    std::vector<double>                   u, pore_pressure, external;
-    BiotCoefficients                      biot;
-    std::vector<bool>                     is_frozen, is_frozen_column;
-    std::unique_ptr<HangingVertices<dim>> hanging;
-    types::global_dof_index               n_frozen_nodes         = 0;
-    unsigned int                          tangent_revision_count = 1;
+    PeridynamicSolid<dim>                      &solid;
+    const Parameters                           &prm;
+    OsbForceState<dim>                          forces;
+    SolidBoundaryConditions<dim>                bcs;
+    double                                      s_c;
+    std::vector<double>                         u, pore_pressure, external;
+    BiotCoefficients                            biot;
+    std::vector<bool>                           is_frozen, is_frozen_column;
+    std::unique_ptr<HangingVertices<dim>>       hanging;
+    std::unique_ptr<PeridynamicZoneGrowth<dim>> growth;
+    types::global_dof_index                     n_frozen_nodes         = 0;
+    types::global_dof_index                     n_switched_nodes       = 0;
+    unsigned int                                tangent_revision_count = 1;
+    unsigned int                                zone_revision_count    = 0;
+    /// The step and time of the last solve, which a zone growth that
+    /// fails names.
+    unsigned int last_step = 0;
+    double       last_time = 0;
     /// The internal force at the last u residual() evaluated (bitwise the
     /// same u, and no bond broken since): a coupling iteration asks for the
     /// residual at the u the previous solve ended with, under a new pore

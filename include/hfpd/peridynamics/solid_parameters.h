@@ -33,6 +33,13 @@ namespace hfpd
     /// Boxes (two opposite corners each) where the solid is PD; empty: the
     /// whole box. Scene<dim> turns them into boxes and checks them.
     std::string pd_zone;
+    /// How far the PD zone may grow beyond its boxes [m] (0: it does not
+    /// grow), around which nodes (within 'PD zone growth radius' horizons
+    /// of a node with damage or a bond stretched beyond 'PD zone growth
+    /// stretch' s_c).
+    double zone_growth_margin  = 0;
+    double zone_growth_radius  = 3;
+    double zone_growth_stretch = 0.5;
 
     void
     add_parameters(ParameterHandler &prm);

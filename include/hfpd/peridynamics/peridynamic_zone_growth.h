@@ -1,0 +1,71 @@
+// hfpd: a PD zone that grows with the crack. Finite element vertices
+// become PD nodes before the damage reaches them: around every node that
+// has damage, or an intact bond stretched beyond a fraction of s_c, the
+// vertices of a box a few horizons wide turn PD. The boxes are decided on
+// the lattice of spacing dx from the gathered trigger nodes in a fixed
+// order, so the zone is the same on any number of ranks.
+#ifndef hfpd_peridynamic_zone_growth_h
+#define hfpd_peridynamic_zone_growth_h
+
+#include <hfpd/peridynamics/peridynamic_solid.h>
+#include <hfpd/peridynamics/solid_parameters.h>
+
+#include <optional>
+#include <utility>
+#include <vector>
+
+namespace hfpd
+{
+  using namespace dealii;
+
+  template <int dim>
+  class PeridynamicZoneGrowth
+  {
+  public:
+    using Box = std::pair<Point<dim>, Point<dim>>;
+
+    PeridynamicZoneGrowth(PeridynamicSolid<dim>       &solid,
+                          const PeridynamicParameters &prm,
+                          const double                 critical_stretch);
+
+    /// Turn PD the vertices near the nodes that call for it under @p u
+    /// (dim values per local node, halo filled): solid.peridynamic changes
+    /// on every rank alike. Returns the vertices switched over all ranks.
+    /// Throws NumericalError, naming @p step, @p t and the place, when the
+    /// zone would leave 'Peridynamics/PD zone growth margin'. Collective.
+    types::global_dof_index
+    grow(const std::vector<double> &u, const unsigned int step, const double t);
+
+    /// The boxes the zone has grown by, in the order they were added.
+    const std::vector<Box> &
+    grown_boxes() const
+    {
+      return grown;
+    }
+
+  private:
+    /// Whether the solid is PD at @p p: in the scene's zone or a grown box.
+    bool
+    is_peridynamic(const Point<dim> &p) const;
+
+    /// Whether one box of the zone (given or grown) holds @p box whole.
+    bool
+    inside_one_box(const Box &box) const;
+
+    /// The first lattice point of @p box (spacing dx from the domain's
+    /// corner) for which @p outside is true, if any.
+    template <typename Predicate>
+    std::optional<Point<dim>>
+    first_lattice_point(const Box &box, const Predicate &outside) const;
+
+    PeridynamicSolid<dim> &solid;
+    const double           half_width;
+    const double           stretch_limit;
+    std::vector<Box>       growth_region;
+    std::vector<Box>       grown;
+    /// Owned nodes whose box is PD already: they need no more looks.
+    std::vector<bool> settled;
+  };
+} // namespace hfpd
+
+#endif

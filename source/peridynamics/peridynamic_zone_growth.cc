@@ -1,0 +1,209 @@
+#include <deal.II/base/mpi.h>
+
+#include <hfpd/errors.h>
+#include <hfpd/peridynamics/peridynamic_zone_growth.h>
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace hfpd
+{
+  template <int dim>
+  PeridynamicZoneGrowth<dim>::PeridynamicZoneGrowth(
+    PeridynamicSolid<dim>       &solid,
+    const PeridynamicParameters &prm,
+    const double                 critical_stretch)
+    : solid(solid)
+    , half_width(prm.zone_growth_radius * solid.scene_of().horizon)
+    , stretch_limit(prm.zone_growth_stretch * critical_stretch)
+    , growth_region(solid.scene_of().growth_region())
+    , settled(solid.n_owned_nodes(), false)
+  {}
+
+  namespace
+  {
+    template <int dim>
+    bool
+    box_holds(const std::pair<Point<dim>, Point<dim>> &box,
+              const Point<dim>                        &p,
+              const double                             tolerance)
+    {
+      for (unsigned int d = 0; d < dim; ++d)
+        if (p[d] < box.first[d] - tolerance || p[d] > box.second[d] + tolerance)
+          return false;
+      return true;
+    }
+  } // namespace
+
+  template <int dim>
+  bool
+  PeridynamicZoneGrowth<dim>::is_peridynamic(const Point<dim> &p) const
+  {
+    if (solid.scene_of().is_peridynamic(p))
+      return true;
+    const double tolerance = 1e-8 * solid.scene_of().dx;
+    return std::any_of(grown.begin(), grown.end(), [&](const Box &box) {
+      return box_holds(box, p, tolerance);
+    });
+  }
+
+  template <int dim>
+  bool
+  PeridynamicZoneGrowth<dim>::inside_one_box(const Box &box) const
+  {
+    const double tolerance = 1e-8 * solid.scene_of().dx;
+    const auto   holds     = [&](const Box &b) {
+      return box_holds(b, box.first, tolerance) &&
+             box_holds(b, box.second, tolerance);
+    };
+    return std::any_of(solid.scene_of().pd_zone.begin(),
+                       solid.scene_of().pd_zone.end(),
+                       holds) ||
+           std::any_of(grown.begin(), grown.end(), holds);
+  }
+
+  template <int dim>
+  template <typename Predicate>
+  std::optional<Point<dim>>
+  PeridynamicZoneGrowth<dim>::first_lattice_point(
+    const Box       &box,
+    const Predicate &outside) const
+  {
+    const auto                   &scene = solid.scene_of();
+    std::array<long, dim>         first, count;
+    std::array<long, dim>         k{};
+    for (unsigned int d = 0; d < dim; ++d)
+      {
+        first[d] = static_cast<long>(
+          std::ceil((box.first[d] - scene.lower_left[d]) / scene.dx - 1e-8));
+        const long last = static_cast<long>(
+          std::floor((box.second[d] - scene.lower_left[d]) / scene.dx + 1e-8));
+        count[d] = std::max(0L, last - first[d] + 1);
+        if (count[d] == 0)
+          return {};
+      }
+    while (true)
+      {
+        Point<dim> p;
+        for (unsigned int d = 0; d < dim; ++d)
+          p[d] = scene.lower_left[d] + (first[d] + k[d]) * scene.dx;
+        if (outside(p))
+          return p;
+        unsigned int d = 0;
+        for (; d < dim; ++d)
+          if (++k[d] < count[d])
+            break;
+          else
+            k[d] = 0;
+        if (d == dim)
+          return {};
+      }
+  }
+
+  template <int dim>
+  types::global_dof_index
+  PeridynamicZoneGrowth<dim>::grow(const std::vector<double> &u,
+                                   const unsigned int         step,
+                                   const double               t)
+  {
+    const auto &scene    = solid.scene_of();
+    const auto  box_near = [&](const Point<dim> &c) {
+      Box box;
+      for (unsigned int d = 0; d < dim; ++d)
+        {
+          box.first[d]  = std::max(scene.lower_left[d], c[d] - half_width);
+          box.second[d] = std::min(scene.upper_right[d], c[d] + half_width);
+        }
+      return box;
+    };
+    const auto not_peridynamic = [&](const Point<dim> &p) {
+      return !is_peridynamic(p);
+    };
+
+    // The owned nodes that call for growth and whose box is not PD yet (a
+    // box once PD stays so: the zone only grows).
+    std::vector<double> calls;
+    for (std::size_t i = 0; i < solid.n_owned_nodes(); ++i)
+      {
+        if (settled[i])
+          continue;
+        const bool damaged = solid.damage[i] > 0;
+        if (!damaged && solid.largest_intact_stretch_of(i, u) <= stretch_limit)
+          continue;
+        const Box box = box_near(solid.position[i]);
+        if (inside_one_box(box) || !first_lattice_point(box, not_peridynamic))
+          {
+            settled[i] = true;
+            continue;
+          }
+        for (unsigned int d = 0; d < dim; ++d)
+          calls.push_back(solid.position[i][d]);
+      }
+
+    // Every rank adds the same boxes: the callers' positions, gathered and
+    // sorted, each taken if its box still has a vertex that is not PD.
+    std::vector<Point<dim>> centres;
+    for (const auto &part :
+         Utilities::MPI::all_gather(solid.communicator(), calls))
+      for (std::size_t k = 0; k + dim <= part.size(); k += dim)
+        {
+          Point<dim> c;
+          for (unsigned int d = 0; d < dim; ++d)
+            c[d] = part[k + d];
+          centres.push_back(c);
+        }
+    std::sort(centres.begin(),
+              centres.end(),
+              [](const Point<dim> &a, const Point<dim> &b) {
+                for (unsigned int d = 0; d < dim; ++d)
+                  if (a[d] != b[d])
+                    return a[d] < b[d];
+                return false;
+              });
+    const double tolerance      = 1e-8 * scene.dx;
+    const auto   out_of_margin = [&](const Point<dim> &p) {
+      return std::none_of(growth_region.begin(),
+                          growth_region.end(),
+                          [&](const Box &b) { return box_holds(b, p, tolerance); });
+    };
+    for (const auto &c : centres)
+      {
+        const Box box = box_near(c);
+        if (inside_one_box(box) || !first_lattice_point(box, not_peridynamic))
+          continue;
+        if (const auto p = first_lattice_point(box, out_of_margin))
+          {
+            std::ostringstream s;
+            s << "step " << step << ", t = " << t
+              << " s: the PD zone must grow to (";
+            for (unsigned int d = 0; d < dim; ++d)
+              s << (d ? ", " : "") << (*p)[d];
+            s << "), within " << half_width << " m of the node at (";
+            for (unsigned int d = 0; d < dim; ++d)
+              s << (d ? ", " : "") << c[d];
+            s << "), which has damage or a bond stretched beyond "
+              << stretch_limit
+              << ", but that lies beyond 'Peridynamics/PD zone growth "
+                 "margin' = "
+              << scene.zone_growth_margin
+              << " m; widen the margin or the PD zone.";
+            throw NumericalError(s.str());
+          }
+        grown.push_back(box);
+      }
+
+    std::size_t switched = 0;
+    for (std::size_t i = 0; i < solid.n_local_nodes(); ++i)
+      if (!solid.peridynamic[i] && is_peridynamic(solid.position[i]))
+        {
+          solid.peridynamic[i] = 1;
+          switched += (i < solid.n_owned_nodes());
+        }
+    return Utilities::MPI::sum<types::global_dof_index>(switched,
+                                                        solid.communicator());
+  }
+
+  template class PeridynamicZoneGrowth<2>;
+  template class PeridynamicZoneGrowth<3>;
+} // namespace hfpd
