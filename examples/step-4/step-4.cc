@@ -24,8 +24,8 @@
 //   Ex. 5's (where diffusion is slow it amplifies a pressure error by
 //   about tau = alpha^2/(S K_dr) per step, and tau = 3.6 here), so hfpd
 //   iterates the two with the fixed-stress split until the pressure stops
-//   changing (doc/theory.md section 8). The converged step is the implicit
-//   coupled step.
+//   changing (doc/theory_fluid_driven.md section 8). The converged step is the
+//   implicit coupled step.
 //
 // Step 3 of the flow chart, from the new displacement to the next step's
 // element properties, is not part of FlowSolidCoupling: the
@@ -326,6 +326,6 @@ main(int argc, char **argv)
 // (its output gives them in MPa and metres; p_G = 0.182 MPa here). The
 // run takes about 8 s on one core. Things to try: 'Coupling scheme =
 // staggered', the paper's single pass, which diverges for this rock
-// (doc/theory.md section 8); a lower injection rate; a second, natural
-// crack ('Cracks/Natural cracks') in the way of the growing one (the
+// (doc/theory_fluid_driven.md section 8); a lower injection rate; a second,
+// natural crack ('Cracks/Natural cracks') in the way of the growing one (the
 // paper's cases 2 and 3).

@@ -16,6 +16,8 @@
 #include <hfpd/peridynamics/quasi_static_solver.h>
 #include <hfpd/scene.h>
 
+#include <functional>
+
 namespace hfpd
 {
   using namespace dealii;
@@ -43,6 +45,16 @@ namespace hfpd
     /// (the nodes' DoF indices are the scalar Q1 ones).
     TrilinosWrappers::MPI::Vector
     displacement_component(const unsigned int d) const;
+
+    /// 1 at the PD nodes, 0 at the finite element vertices of a hybrid
+    /// solid, as a ghosted Q1 field.
+    TrilinosWrappers::MPI::Vector
+    peridynamic_nodes() const;
+
+  private:
+    /// @p value_of(i) at each owned PD node i, as a ghosted Q1 field.
+    TrilinosWrappers::MPI::Vector
+    node_field(const std::function<double(std::size_t)> &value_of) const;
   };
 } // namespace hfpd
 

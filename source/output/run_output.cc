@@ -215,6 +215,12 @@ namespace hfpd
           data_out.add_data_vector(displacement[d],
                                    std::string("u_") + "xyz"[d]);
       }
+    TrilinosWrappers::MPI::Vector peridynamic;
+    if (fields.solid && fields.scene.is_hybrid())
+      {
+        peridynamic = fields.peridynamic_nodes();
+        data_out.add_data_vector(peridynamic, "peridynamic");
+      }
     const auto   &tria = fields.tria;
     Vector<float> zone(tria.n_active_cells()), permeability(zone.size()),
       damage(zone.size()), aperture(zone.size()), rank(zone.size());

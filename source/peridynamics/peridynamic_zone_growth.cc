@@ -70,9 +70,9 @@ namespace hfpd
     const Box       &box,
     const Predicate &outside) const
   {
-    const auto                   &scene = solid.scene_of();
-    std::array<long, dim>         first, count;
-    std::array<long, dim>         k{};
+    const auto           &scene = solid.scene_of();
+    std::array<long, dim> first, count;
+    std::array<long, dim> k{};
     for (unsigned int d = 0; d < dim; ++d)
       {
         first[d] = static_cast<long>(
@@ -161,11 +161,13 @@ namespace hfpd
                     return a[d] < b[d];
                 return false;
               });
-    const double tolerance      = 1e-8 * scene.dx;
+    const double tolerance     = 1e-8 * scene.dx;
     const auto   out_of_margin = [&](const Point<dim> &p) {
       return std::none_of(growth_region.begin(),
                           growth_region.end(),
-                          [&](const Box &b) { return box_holds(b, p, tolerance); });
+                          [&](const Box &b) {
+                            return box_holds(b, p, tolerance);
+                          });
     };
     for (const auto &c : centres)
       {

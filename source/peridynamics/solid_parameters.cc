@@ -186,7 +186,7 @@ namespace hfpd
       "A node whose damage (the broken share of its weighted family, Eq. "
       "1.13.4) reaches this value is frozen like a detached node: with so "
       "few bonds left its linearised OSB stiffness is not positive, and the "
-      "Newton tangent turns singular (doc/theory.md section 8). 1: only "
+      "Newton tangent turns singular (doc/theory_fluid_driven.md section 8). 1: only "
       "nodes cut off from every support are frozen.",
       Double(0, 1));
     prm.add_parameter("Maximum cascade rounds",

@@ -76,15 +76,15 @@ main(int argc, char **argv)
   PdSetup<2>                 grows(scene_text(zone, 0.16));
   auto                      &solid = *grows.solid;
   hfpd::QuasiStaticSolver<2> qs(solid, grows.prm);
-  const auto n_before = qs.n_peridynamic_nodes();
+  const auto                 n_before = qs.n_peridynamic_nodes();
   qs.set_pore_pressure(spot(solid, centre), qs.rock_biot_coefficients());
-  const auto report = qs.solve(1, 0.);
-  const auto &boxes = qs.zone_growth()->grown_boxes();
+  const auto  report = qs.solve(1, 0.);
+  const auto &boxes  = qs.zone_growth()->grown_boxes();
   log << "zone " << zone << " with a 0.16 m margin: " << n_before
       << " PD nodes; after the solve " << qs.n_peridynamic_nodes() << " ("
       << qs.n_switched() << " switched, " << boxes.size() << " boxes), "
-      << report.solves << " solves, " << report.bonds_broken
-      << " bonds broken" << std::endl;
+      << report.solves << " solves, " << report.bonds_broken << " bonds broken"
+      << std::endl;
   Point<2> low = boxes.at(0).first, high = boxes.at(0).second;
   for (const auto &box : boxes)
     for (unsigned int d = 0; d < 2; ++d)
@@ -92,8 +92,8 @@ main(int argc, char **argv)
         low[d]  = std::min(low[d], box.first[d]);
         high[d] = std::max(high[d], box.second[d]);
       }
-  log << "grown boxes span x in [" << low[0] << ", " << high[0]
-      << "], y in [" << low[1] << ", " << high[1] << "]" << std::endl;
+  log << "grown boxes span x in [" << low[0] << ", " << high[0] << "], y in ["
+      << low[1] << ", " << high[1] << "]" << std::endl;
 
   // (1) The same scene with the grown zone from the start.
   std::vector<std::pair<Point<2>, Point<2>>> all = grows.scene.pd_zone;
@@ -106,9 +106,9 @@ main(int argc, char **argv)
   double     diff = 0, largest = 0;
   for (std::size_t k = 0; k < 2 * solid.n_owned_nodes(); ++k)
     {
-      diff = std::max(diff,
-                      std::abs(qs.displacement()[k] -
-                               qs_given.displacement()[k]));
+      diff =
+        std::max(diff,
+                 std::abs(qs.displacement()[k] - qs_given.displacement()[k]));
       largest = std::max(largest, std::abs(qs_given.displacement()[k]));
     }
   diff    = Utilities::MPI::max(diff, MPI_COMM_WORLD);

@@ -26,7 +26,7 @@
 // the skeleton's true response, and the beta terms telescope, so the
 // fluid balance stays exact over the run up to beta dp^N. K_dr is the
 // drained bulk modulus of plane strain (lambda + mu), or of 3D
-// (lambda + 2 mu/3). doc/theory.md section 8.
+// (lambda + 2 mu/3). doc/theory_fluid_driven.md section 8.
 //
 // Step 3 of the chart (damage, zones, aperture and permeability for the
 // next step) belongs to the scene driver, which owns those fields. Q is

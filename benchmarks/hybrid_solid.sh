@@ -1,0 +1,76 @@
+#!/usr/bin/env bash
+# The hybrid solid against all-PD (issue 15 point 7): each pair is the same
+# scene with PD nodes everywhere and with a PD zone that grows with the
+# crack (prm/*_hybrid.prm), run one after the other on RANKS ranks (default
+# 2), so that the ratios compare. Prints, per run, the PD nodes at the end,
+# the vertices, the wall time, the peak memory (sum over ranks, from
+# Output/Timing) and the scene's own measures:
+#   ex3:  Ex. 3 mesh 1, one step to 30 MPa (centre half opening) and on to
+#         the first break (the largest-stretch estimate);
+#   ex5:  Ex. 5 case 1 at the paper's resolution, the first STEPS steps
+#         (default 200, 0.2 s): p_inj and CMOD at the end and the largest
+#         relative difference of the p_inj history from the all-PD run.
+# Usage (after scripts/hfpd.sh builds hfpd):
+#   bash benchmarks/hybrid_solid.sh [STEPS [RANKS]]
+set -euo pipefail
+cd "$(dirname "$0")/.."
+steps=${1:-200}
+ranks=${2:-2}
+hfpd=${HFPD:-$PWD/build/hfpd}
+out=hfpd-results/benchmark_hybrid_solid
+mkdir -p "$out"
+export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+echo "machine: $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs), $(nproc) cores; load $(cut -d' ' -f1-3 /proc/loadavg); $(date -u)"
+run() { # name, prm, overrides...
+  local name=$1 prm=$2
+  shift 2
+  local sets=(--set "Scene/Output directory = $out/$name"
+    --set "Output/Write VTU = false" --set "Output/Timing = true")
+  for s in "$@"; do sets+=(--set "$s"); done
+  local start
+  start=$(date +%s.%N)
+  mpirun -np "$ranks" "$hfpd" "$prm" "${sets[@]}" > "$out/$name.log" 2>&1 ||
+    echo "$name failed (see $out/$name.log)"
+  echo "$name $(awk "BEGIN { print $(date +%s.%N) - $start }")" >> "$out/wall.txt"
+}
+rm -f "$out/wall.txt"
+ex3_time=(
+  "Time/End time = 1090.909090909091" "Time/Time step = 1090.909090909091"
+  "Time/Refine after = 1e9" "Output/Sample times = 1090.909090909091")
+run ex3_all_pd prm/pressure_driven_mesh1.prm "${ex3_time[@]}"
+run ex3_hybrid prm/pressure_driven_mesh1_hybrid.prm "${ex3_time[@]}"
+end=$(awk "BEGIN { print $steps * 1e-3 }")
+ex5_time=("Time/End time = $end" "Output/Sample times = $end"
+  "Output/Output interval = 100000")
+run ex5_all_pd prm/natural_cracks_case1.prm "${ex5_time[@]}"
+run ex5_hybrid prm/natural_cracks_case1_hybrid.prm "${ex5_time[@]}"
+/usr/bin/python3 - "$out" <<'PY'
+import csv, re, sys
+from pathlib import Path
+out = Path(sys.argv[1])
+wall = dict(l.split() for l in (out / "wall.txt").read_text().splitlines())
+def grab(log, pattern, default="-"):
+    m = re.search(pattern, log)
+    return m.group(1) if m else default
+def history(name):
+    rows = list(csv.DictReader(open(out / name / "statistics.csv")))
+    return {r["time"]: float(r["injection_pressure"]) for r in rows}
+print("| run | PD nodes (end) | vertices | wall [s] | peak memory [MiB] | measures |")
+print("|---|---|---|---|---|---|")
+for name in ["ex3_all_pd", "ex3_hybrid", "ex5_all_pd", "ex5_hybrid"]:
+    log = (out / f"{name}.log").read_text()
+    vertices = grab(log, r"(\d+) pressure DoFs")
+    pd = grab(log, r"(\d+) PD nodes at the end", grab(log, r"(\d+) PD nodes"))
+    memory = grab(log, r"Peak memory \(sum over ranks\): ([\d.]+) MiB")
+    if name.startswith("ex3"):
+        measures = "opening " + grab(log, r"centre half opening ([\d.e+-]+) m") + \
+            " m, first break " + grab(log, r"first bond breaks at ([\d.]+) MPa") + " MPa"
+    else:
+        measures = "p_inj " + grab(log, r"last step: .*?p_inj = ([\d.]+) MPa") + \
+            " MPa, CMOD " + grab(log, r"last step: .*?CMOD = ([\d.e+-]+) m") + " m"
+        if name == "ex5_hybrid":
+            a, b = history("ex5_all_pd"), history("ex5_hybrid")
+            worst = max(abs(b[t] / a[t] - 1) for t in a if t in b and a[t] != 0)
+            measures += f", max |p_inj/p_inj(all PD) - 1| = {100 * worst:.2f} %"
+    print(f"| {name} | {pd} | {vertices} | {float(wall[name]):.1f} | {memory} | {measures} |")
+PY
