@@ -179,17 +179,17 @@ namespace hfpd
 
   // The members of this file only: the class is instantiated in
   // darcy_flow.cc.
-#define HFPD_INSTANTIATE(dim)                                                 \
-  template typename DarcyFlow<dim>::StepReport DarcyFlow<dim>::balance(       \
-    const double,                                                             \
-    const double,                                                             \
-    const DamagePermeabilityCoupling<dim> &,                                  \
-    const TrilinosWrappers::MPI::Vector *) const;                             \
-  template void DarcyFlow<dim>::add_to_balance(const types::global_dof_index, \
+#define HFPD_INSTANTIATE(dim)                                                   \
+  template typename DarcyFlow<dim>::StepReport DarcyFlow<dim>::balance(         \
+    const double,                                                               \
+    const double,                                                               \
+    const DamagePermeabilityCoupling<dim> &,                                    \
+    const TrilinosWrappers::MPI::Vector *) const;                               \
+  template void   DarcyFlow<dim>::add_to_balance(const types::global_dof_index, \
                                                const double,                  \
                                                double &,                      \
                                                double &) const;               \
-  template double DarcyFlow<dim>::stored_volume(                              \
+  template double DarcyFlow<dim>::stored_volume(                                \
     const DamagePermeabilityCoupling<dim> &) const;
   HFPD_INSTANTIATE(2)
   HFPD_INSTANTIATE(3)

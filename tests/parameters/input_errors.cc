@@ -162,35 +162,21 @@ main(int argc, char **argv)
   try_input(log, "graded mesh around the crack (valid)", graded);
   try_input(log,
             "PD zone growth without a PD zone",
-            pressure_driven + "subsection Peridynamics
-"
-                              " set PD zone growth margin = 0.1
-end
-");
+            pressure_driven + "subsection Peridynamics\n"
+                              " set PD zone growth margin = 0.1\nend\n");
   try_input(log,
             "PD zone growth in a scene kind without a solid",
-            "subsection Peridynamics
- set PD zone = 0.3, 0.4 : 0.7, 0.6
-"
-            " set PD zone growth margin = 0.1
-end
-");
+            "subsection Peridynamics\n set PD zone = 0.3, 0.4 : 0.7, 0.6\n"
+            " set PD zone growth margin = 0.1\nend\n");
   try_input(log,
             "PD zone growth with a negative margin",
             pressure_driven +
-              "subsection Peridynamics
- set PD zone = 0.3, 0.4 : 0.7, 0.6"
-              "
- set PD zone growth margin = -0.1
-end
-");
+              "subsection Peridynamics\n set PD zone = 0.3, 0.4 : 0.7, 0.6"
+              "\n set PD zone growth margin = -0.1\nend\n");
   try_input(log,
             "PD zone growth around the crack on a graded mesh (valid)",
-            graded + "subsection Peridynamics
-"
-                     " set PD zone growth margin = 0.1
-end
-");
+            graded + "subsection Peridynamics\n"
+                     " set PD zone growth margin = 0.1\nend\n");
   try_input(log,
             "PD zone with the ADR solver",
             pressure_driven +
