@@ -504,10 +504,28 @@ namespace hfpd
   bool
   Scene<dim>::is_peridynamic(const Point<dim> &p) const
   {
-    if (pd_zone.empty())
+    return pd_zone.empty() || in_boxes(pd_zone, p, 1e-8 * dx);
+  }
+
+  template <int dim>
+  bool
+  Scene<dim>::needs_family(const Point<dim> &p) const
+  {
+    if (!is_hybrid())
       return true;
-    const double tolerance = 1e-8 * dx;
-    for (const auto &[low, high] : pd_zone)
+    return in_boxes(widened_zone(zone_growth_margin + family_radius),
+                    p,
+                    1e-8 * dx);
+  }
+
+  template <int dim>
+  bool
+  Scene<dim>::in_boxes(
+    const std::vector<std::pair<Point<dim>, Point<dim>>> &boxes,
+    const Point<dim>                                     &p,
+    const double                                          tolerance)
+  {
+    for (const auto &[low, high] : boxes)
       {
         bool inside = true;
         for (unsigned int d = 0; d < dim; ++d)

@@ -91,6 +91,21 @@ namespace hfpd
       return widened_zone(zone_growth_margin);
     }
 
+    /// Whether the PD node at @p p needs its bond family: everywhere in an
+    /// all-PD solid; in a hybrid one within a family radius of the PD zone
+    /// or of the margin it may grow into (a PD node's family members enter
+    /// its force with their dilatation). The far field's finite element
+    /// vertices carry no bonds.
+    bool
+    needs_family(const Point<dim> &p) const;
+
+    /// Whether @p p lies in one of @p boxes (two opposite corners, lower
+    /// first), each widened by @p tolerance.
+    static bool
+    in_boxes(const std::vector<std::pair<Point<dim>, Point<dim>>> &boxes,
+             const Point<dim>                                     &p,
+             const double                                          tolerance);
+
     /// Whether some vertices are finite element ones (a hybrid solid).
     bool
     is_hybrid() const

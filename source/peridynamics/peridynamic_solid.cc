@@ -235,6 +235,11 @@ namespace hfpd
     bonds.offsets.assign(1, 0);
     for (std::size_t i = 0; i < n_family; ++i)
       {
+        if (!scene.needs_family(position[i]))
+          {
+            bonds.offsets.push_back(bonds.neighbour.size());
+            continue;
+          }
         for_each_neighbour(i, [&](const std::int32_t j, const double r) {
           const double beta = scene.partial_volumes ?
                                 partial.fraction(position[i], position[j]) :

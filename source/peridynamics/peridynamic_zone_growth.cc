@@ -19,33 +19,59 @@ namespace hfpd
     , stretch_limit(prm.zone_growth_stretch * critical_stretch)
     , growth_region(solid.scene_of().growth_region())
     , settled(solid.n_owned_nodes(), false)
-  {}
-
-  namespace
   {
-    template <int dim>
-    bool
-    box_holds(const std::pair<Point<dim>, Point<dim>> &box,
-              const Point<dim>                        &p,
-              const double                             tolerance)
-    {
+    // The lattice flags cover the bounding box of the growth region: a
+    // grown box never leaves it.
+    const auto &scene  = solid.scene_of();
+    Box         bounds = growth_region.at(0);
+    for (const auto &[low, high] : growth_region)
       for (unsigned int d = 0; d < dim; ++d)
-        if (p[d] < box.first[d] - tolerance || p[d] > box.second[d] + tolerance)
-          return false;
-      return true;
-    }
-  } // namespace
+        {
+          bounds.first[d]  = std::min(bounds.first[d], low[d]);
+          bounds.second[d] = std::max(bounds.second[d], high[d]);
+        }
+    std::size_t n = 1;
+    for (unsigned int d = 0; d < dim; ++d)
+      {
+        lattice_first[d] = static_cast<long>(
+          std::ceil((bounds.first[d] - scene.lower_left[d]) / scene.dx - 1e-8));
+        lattice_count[d] =
+          static_cast<long>(std::floor(
+            (bounds.second[d] - scene.lower_left[d]) / scene.dx + 1e-8)) -
+          lattice_first[d] + 1;
+        n *= lattice_count[d];
+      }
+    lattice_peridynamic.assign(n, 0);
+    for_each_lattice_point(bounds, [&](const Point<dim> &p) {
+      lattice_peridynamic[*lattice_index(p)] = scene.is_peridynamic(p);
+      return false;
+    });
+  }
+
+  template <int dim>
+  std::optional<std::size_t>
+  PeridynamicZoneGrowth<dim>::lattice_index(const Point<dim> &p) const
+  {
+    const auto &scene = solid.scene_of();
+    std::size_t index = 0;
+    for (int d = dim - 1; d >= 0; --d)
+      {
+        const long k = std::lround((p[d] - scene.lower_left[d]) / scene.dx) -
+                       lattice_first[d];
+        if (k < 0 || k >= lattice_count[d])
+          return {};
+        index = index * lattice_count[d] + k;
+      }
+    return index;
+  }
 
   template <int dim>
   bool
   PeridynamicZoneGrowth<dim>::is_peridynamic(const Point<dim> &p) const
   {
-    if (solid.scene_of().is_peridynamic(p))
-      return true;
-    const double tolerance = 1e-8 * solid.scene_of().dx;
-    return std::any_of(grown.begin(), grown.end(), [&](const Box &box) {
-      return box_holds(box, p, tolerance);
-    });
+    if (const auto index = lattice_index(p))
+      return lattice_peridynamic[*index];
+    return solid.scene_of().is_peridynamic(p);
   }
 
   template <int dim>
@@ -53,22 +79,21 @@ namespace hfpd
   PeridynamicZoneGrowth<dim>::inside_one_box(const Box &box) const
   {
     const double tolerance = 1e-8 * solid.scene_of().dx;
-    const auto   holds     = [&](const Box &b) {
-      return box_holds(b, box.first, tolerance) &&
-             box_holds(b, box.second, tolerance);
-    };
-    return std::any_of(solid.scene_of().pd_zone.begin(),
-                       solid.scene_of().pd_zone.end(),
-                       holds) ||
-           std::any_of(grown.begin(), grown.end(), holds);
+    return std::any_of(
+      solid.scene_of().pd_zone.begin(),
+      solid.scene_of().pd_zone.end(),
+      [&](const Box &b) {
+        return Scene<dim>::in_boxes({b}, box.first, tolerance) &&
+               Scene<dim>::in_boxes({b}, box.second, tolerance);
+      });
   }
 
   template <int dim>
   template <typename Predicate>
   std::optional<Point<dim>>
-  PeridynamicZoneGrowth<dim>::first_lattice_point(
+  PeridynamicZoneGrowth<dim>::for_each_lattice_point(
     const Box       &box,
-    const Predicate &outside) const
+    const Predicate &stop) const
   {
     const auto           &scene = solid.scene_of();
     std::array<long, dim> first, count;
@@ -88,7 +113,7 @@ namespace hfpd
         Point<dim> p;
         for (unsigned int d = 0; d < dim; ++d)
           p[d] = scene.lower_left[d] + (first[d] + k[d]) * scene.dx;
-        if (outside(p))
+        if (stop(p))
           return p;
         unsigned int d = 0;
         for (; d < dim; ++d)
@@ -132,7 +157,8 @@ namespace hfpd
         if (!damaged && solid.largest_intact_stretch_of(i, u) <= stretch_limit)
           continue;
         const Box box = box_near(solid.position[i]);
-        if (inside_one_box(box) || !first_lattice_point(box, not_peridynamic))
+        if (inside_one_box(box) ||
+            !for_each_lattice_point(box, not_peridynamic))
           {
             settled[i] = true;
             continue;
@@ -163,18 +189,15 @@ namespace hfpd
               });
     const double tolerance     = 1e-8 * scene.dx;
     const auto   out_of_margin = [&](const Point<dim> &p) {
-      return std::none_of(growth_region.begin(),
-                          growth_region.end(),
-                          [&](const Box &b) {
-                            return box_holds(b, p, tolerance);
-                          });
+      return !Scene<dim>::in_boxes(growth_region, p, tolerance);
     };
     for (const auto &c : centres)
       {
         const Box box = box_near(c);
-        if (inside_one_box(box) || !first_lattice_point(box, not_peridynamic))
+        if (inside_one_box(box) ||
+            !for_each_lattice_point(box, not_peridynamic))
           continue;
-        if (const auto p = first_lattice_point(box, out_of_margin))
+        if (const auto p = for_each_lattice_point(box, out_of_margin))
           {
             std::ostringstream s;
             s << "step " << step << ", t = " << t
@@ -193,6 +216,10 @@ namespace hfpd
             throw NumericalError(s.str());
           }
         grown.push_back(box);
+        for_each_lattice_point(box, [&](const Point<dim> &p) {
+          lattice_peridynamic[*lattice_index(p)] = 1;
+          return false;
+        });
       }
 
     std::size_t switched = 0;

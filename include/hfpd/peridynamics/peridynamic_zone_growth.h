@@ -10,6 +10,8 @@
 #include <hfpd/peridynamics/peridynamic_solid.h>
 #include <hfpd/peridynamics/solid_parameters.h>
 
+#include <array>
+#include <cstdint>
 #include <optional>
 #include <utility>
 #include <vector>
@@ -44,19 +46,25 @@ namespace hfpd
     }
 
   private:
-    /// Whether the solid is PD at @p p: in the scene's zone or a grown box.
+    /// Whether the solid is PD at the lattice point @p p: in the scene's
+    /// zone or a grown box.
     bool
     is_peridynamic(const Point<dim> &p) const;
 
-    /// Whether one box of the zone (given or grown) holds @p box whole.
+    /// Whether one box of the scene's zone holds @p box whole.
     bool
     inside_one_box(const Box &box) const;
 
-    /// The first lattice point of @p box (spacing dx from the domain's
-    /// corner) for which @p outside is true, if any.
+    /// Visit the lattice points of @p box (spacing dx from the domain's
+    /// corner) until @p stop returns true; returns that point, if any.
     template <typename Predicate>
     std::optional<Point<dim>>
-    first_lattice_point(const Box &box, const Predicate &outside) const;
+    for_each_lattice_point(const Box &box, const Predicate &stop) const;
+
+    /// The index of lattice point @p p in lattice_peridynamic (none
+    /// outside the growth region's bounding box).
+    std::optional<std::size_t>
+    lattice_index(const Point<dim> &p) const;
 
     PeridynamicSolid<dim> &solid;
     const double           half_width;
@@ -65,6 +73,10 @@ namespace hfpd
     std::vector<Box>       grown;
     /// Owned nodes whose box is PD already: they need no more looks.
     std::vector<bool> settled;
+    /// Whether each lattice point of the growth region's bounding box is
+    /// PD (the same on every rank): the zone at a glance.
+    std::array<long, dim>     lattice_first, lattice_count;
+    std::vector<std::uint8_t> lattice_peridynamic;
   };
 } // namespace hfpd
 
