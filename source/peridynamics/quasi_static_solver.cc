@@ -451,7 +451,12 @@ namespace hfpd
       round.bonds_broken = solid.break_bonds(u, s_c);
     }
     if (round.bonds_broken > 0)
-      forces.update_broken_bonds();
+      {
+        forces.update_broken_bonds();
+        // The growth looks at the damage of the bonds just broken.
+        if (growth)
+          solid.update_damage();
+      }
     if (growth)
       {
         const auto scope     = section(timer_output, "solid: PD zone growth");
