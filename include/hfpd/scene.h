@@ -91,7 +91,7 @@ namespace hfpd
       return widened_zone(zone_growth_margin);
     }
 
-    /// Whether the PD node at @p p needs its bond family: everywhere in an
+    /// Whether the node at @p p needs its bond family: everywhere in an
     /// all-PD solid; in a hybrid one within a family radius of the PD zone
     /// or of the margin it may grow into (a PD node's family members enter
     /// its force with their dilatation). The far field's finite element
