@@ -177,7 +177,7 @@ namespace hfpd
     if (scene.grows_zone() && quasi_static)
       {
         result.columns.emplace_back(
-          "pd_nodes", double(quasi_static->n_peridynamic_nodes()));
+          "pd_nodes", double(solid->n_global_peridynamic_nodes()));
         result.columns.emplace_back("pd_nodes_switched",
                                     double(quasi_static->n_switched()));
       }
@@ -272,7 +272,7 @@ namespace hfpd
     if (scene.grows_zone() && quasi_static)
       pcout << "PD zone: " << quasi_static->n_switched()
             << " finite element vertices became PD nodes; "
-            << quasi_static->n_peridynamic_nodes() << " PD nodes at the end"
+            << solid->n_global_peridynamic_nodes() << " PD nodes at the end"
             << std::endl;
     print_timing(wall.wall_time());
   }

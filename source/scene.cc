@@ -509,17 +509,6 @@ namespace hfpd
 
   template <int dim>
   bool
-  Scene<dim>::needs_family(const Point<dim> &p) const
-  {
-    if (!is_hybrid())
-      return true;
-    return in_boxes(widened_zone(zone_growth_margin + family_radius),
-                    p,
-                    1e-8 * dx);
-  }
-
-  template <int dim>
-  bool
   Scene<dim>::in_boxes(
     const std::vector<std::pair<Point<dim>, Point<dim>>> &boxes,
     const Point<dim>                                     &p,

@@ -91,13 +91,16 @@ namespace hfpd
       return widened_zone(zone_growth_margin);
     }
 
-    /// Whether the node at @p p needs its bond family: everywhere in an
-    /// all-PD solid; in a hybrid one within a family radius of the PD zone
-    /// or of the margin it may grow into (a PD node's family members enter
-    /// its force with their dilatation). The far field's finite element
-    /// vertices carry no bonds.
-    bool
-    needs_family(const Point<dim> &p) const;
+    /// Where nodes carry their bond families in a hybrid solid: within a
+    /// family radius of the PD zone or of the margin it may grow into (a
+    /// PD node's family members enter its force with their dilatation).
+    /// The far field's finite element vertices carry no bonds; in an all-PD
+    /// solid every node does.
+    std::vector<std::pair<Point<dim>, Point<dim>>>
+    family_region() const
+    {
+      return widened_zone(zone_growth_margin + family_radius);
+    }
 
     /// Whether @p p lies in one of @p boxes (two opposite corners, lower
     /// first), each widened by @p tolerance.

@@ -2,26 +2,13 @@
 // stored_volume()): what a step stored, took in and lost, by DoF category.
 // The rest of DarcyFlow is in darcy_flow.cc.
 #include <deal.II/base/quadrature_lib.h>
-#include <deal.II/dofs/dof_tools.h>
 #include <deal.II/fe/fe_values.h>
 #include <deal.II/fe/mapping_q.h>
-#include <deal.II/lac/solver_cg.h>
-#include <deal.II/lac/solver_control.h>
-#include <deal.II/lac/sparsity_tools.h>
-#include <deal.II/lac/trilinos_sparsity_pattern.h>
-#include <deal.II/numerics/vector_tools.h>
 
-#include <hfpd/elastic_moduli.h>
-#include <hfpd/flow/biot_coupling_matrix.h>
 #include <hfpd/flow/darcy_flow.h>
 #include <hfpd/flow/q1_element_matrices.h>
-#include <hfpd/timer_section.h>
 
-#include <Epetra_MultiVector.h>
-#include <Teuchos_ParameterList.hpp>
-#include <cmath>
-#include <optional>
-#include <sstream>
+#include <algorithm>
 
 namespace hfpd
 {

@@ -102,7 +102,6 @@ namespace hfpd
       for (unsigned int e = 0; e < dim; ++e)
         local_column[dim * k + e] =
           K.LCID(static_cast<int>(dim * solid.global_index[k] + e));
-    has_pattern           = true;
     pattern_zone_revision = problem.zone_revision();
   }
 
@@ -274,7 +273,7 @@ namespace hfpd
     while (result.residual > tol * scale)
       {
         // A grown PD zone has wider rows.
-        if (!has_pattern || pattern_zone_revision != problem.zone_revision())
+        if (pattern_zone_revision != problem.zone_revision())
           {
             const auto scope =
               section(problem.timer(), "solid: tangent pattern");

@@ -233,9 +233,11 @@ namespace hfpd
 
     bonds = BondFamilies();
     bonds.offsets.assign(1, 0);
+    const auto family_region = scene.family_region();
     for (std::size_t i = 0; i < n_family; ++i)
       {
-        if (!scene.needs_family(position[i]))
+        if (scene.is_hybrid() &&
+            !Scene<dim>::in_boxes(family_region, position[i], 1e-8 * scene.dx))
           {
             bonds.offsets.push_back(bonds.neighbour.size());
             continue;

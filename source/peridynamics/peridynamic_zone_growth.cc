@@ -75,20 +75,6 @@ namespace hfpd
   }
 
   template <int dim>
-  bool
-  PeridynamicZoneGrowth<dim>::inside_one_box(const Box &box) const
-  {
-    const double tolerance = 1e-8 * solid.scene_of().dx;
-    return std::any_of(
-      solid.scene_of().pd_zone.begin(),
-      solid.scene_of().pd_zone.end(),
-      [&](const Box &b) {
-        return Scene<dim>::in_boxes({b}, box.first, tolerance) &&
-               Scene<dim>::in_boxes({b}, box.second, tolerance);
-      });
-  }
-
-  template <int dim>
   template <typename Predicate>
   std::optional<Point<dim>>
   PeridynamicZoneGrowth<dim>::for_each_lattice_point(
@@ -157,8 +143,7 @@ namespace hfpd
         if (!damaged && solid.largest_intact_stretch_of(i, u) <= stretch_limit)
           continue;
         const Box box = box_near(solid.position[i]);
-        if (inside_one_box(box) ||
-            !for_each_lattice_point(box, not_peridynamic))
+        if (!for_each_lattice_point(box, not_peridynamic))
           {
             settled[i] = true;
             continue;
@@ -194,8 +179,7 @@ namespace hfpd
     for (const auto &c : centres)
       {
         const Box box = box_near(c);
-        if (inside_one_box(box) ||
-            !for_each_lattice_point(box, not_peridynamic))
+        if (!for_each_lattice_point(box, not_peridynamic))
           continue;
         if (const auto p = for_each_lattice_point(box, out_of_margin))
           {

@@ -220,8 +220,7 @@ namespace hfpd
     // dilatation term has a negative coefficient, which whole families
     // outweigh and a few bonds do not), and the tangent turns singular at
     // the corner where a crack meets a natural crack. Such a node is frozen
-    // like a detached one.
-    solid.update_damage();
+    // like a detached one. (The damage is that of the last bonds broken.)
     std::vector<double> weak(n_local, 0.);
     for (std::size_t i = 0; i < n_owned; ++i)
       weak[i] = solid.damage[i] >= prm.solid.detach_damage ? 1 : 0;
@@ -453,9 +452,8 @@ namespace hfpd
     if (round.bonds_broken > 0)
       {
         forces.update_broken_bonds();
-        // The growth looks at the damage of the bonds just broken.
-        if (growth)
-          solid.update_damage();
+        // Before the growth, which looks at it, and the frozen nodes.
+        solid.update_damage();
       }
     if (growth)
       {
@@ -500,7 +498,7 @@ namespace hfpd
             break;
           }
       }
-    // update_frozen() has brought the damage up to date after each round.
+    // break_bonds() has brought the damage up to date after each round.
     total.frozen_nodes = n_frozen_nodes;
     return total;
   }

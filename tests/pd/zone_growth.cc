@@ -76,13 +76,13 @@ main(int argc, char **argv)
   PdSetup<2>                 grows(scene_text(zone, 0.16));
   auto                      &solid = *grows.solid;
   hfpd::QuasiStaticSolver<2> qs(solid, grows.prm);
-  const auto                 n_before = qs.n_peridynamic_nodes();
+  const auto                 n_before = solid.n_global_peridynamic_nodes();
   qs.set_pore_pressure(spot(solid, centre), qs.rock_biot_coefficients());
   const auto  report = qs.solve(1, 0.);
   const auto &boxes  = qs.zone_growth()->grown_boxes();
   log << "zone " << zone << " with a 0.16 m margin: " << n_before
-      << " PD nodes; after the solve " << qs.n_peridynamic_nodes() << " ("
-      << qs.n_switched() << " switched, " << boxes.size() << " boxes), "
+      << " PD nodes; after the solve " << solid.n_global_peridynamic_nodes()
+      << " (" << qs.n_switched() << " switched, " << boxes.size() << " boxes), "
       << report.solves << " solves, " << report.bonds_broken << " bonds broken"
       << std::endl;
   Point<2> low = boxes.at(0).first, high = boxes.at(0).second;
@@ -113,8 +113,9 @@ main(int argc, char **argv)
     }
   diff    = Utilities::MPI::max(diff, MPI_COMM_WORLD);
   largest = Utilities::MPI::max(largest, MPI_COMM_WORLD);
-  log << "zone given grown: " << qs_given.n_peridynamic_nodes() << " PD nodes, "
-      << report_given.solves << " solve(s), " << qs_given.n_switched()
+  log << "zone given grown: " << given.solid->n_global_peridynamic_nodes()
+      << " PD nodes, " << report_given.solves << " solve(s), "
+      << qs_given.n_switched()
       << " switched; max |u_grown - u_given|/max |u| = "
       << (diff / largest < 1e-9 ? "below 1e-9 (met)" : "NOT met") << std::endl;
 

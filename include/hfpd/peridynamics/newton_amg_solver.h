@@ -72,9 +72,9 @@ namespace hfpd
     /// Column of DoF dim k + d (k a local node) in the matrix's local
     /// column numbering, -1 where node k couples to no owned node.
     std::vector<int> local_column;
-    bool             has_pattern = false;
-    /// QuasiStaticSolver::zone_revision() of the pattern.
-    unsigned int pattern_zone_revision = 0;
+    /// QuasiStaticSolver::zone_revision() of the pattern (invalid: none
+    /// built yet).
+    unsigned int pattern_zone_revision = numbers::invalid_unsigned_int;
   };
 } // namespace hfpd
 

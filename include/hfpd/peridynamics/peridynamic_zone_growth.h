@@ -51,10 +51,6 @@ namespace hfpd
     bool
     is_peridynamic(const Point<dim> &p) const;
 
-    /// Whether one box of the scene's zone holds @p box whole.
-    bool
-    inside_one_box(const Box &box) const;
-
     /// Visit the lattice points of @p box (spacing dx from the domain's
     /// corner) until @p stop returns true; returns that point, if any.
     template <typename Predicate>

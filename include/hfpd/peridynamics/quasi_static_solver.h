@@ -147,17 +147,12 @@ namespace hfpd
     CascadeRound
     break_bonds();
 
-    /// The finite element vertices that have become PD nodes so far, and
-    /// the PD nodes now, over all ranks.
+    /// The finite element vertices that have become PD nodes so far, over
+    /// all ranks.
     types::global_dof_index
     n_switched() const
     {
       return n_switched_nodes;
-    }
-    types::global_dof_index
-    n_peridynamic_nodes() const
-    {
-      return solid.n_global_peridynamic_nodes();
     }
 
     /// The growth of the PD zone (null when it does not grow).
