@@ -2,6 +2,7 @@
 #include <hfpd/errors.h>
 #include <hfpd/linear_algebra/interleaved_numbering.h>
 #include <hfpd/linear_algebra/trilinos_row.h>
+#include <hfpd/peridynamics/hanging_vertices.h>
 #include <hfpd/peridynamics/peridynamic_volume_coupling.h>
 #include <hfpd/timer_section.h>
 
@@ -49,19 +50,30 @@ namespace hfpd
   // A frozen displacement or a prescribed pressure has an identity row and
   // no column: its increment is zero (the trial state holds its value),
   // so dropping its column changes nothing but the symmetry.
+  //
+  // On a graded mesh the unknowns are those of the conforming space: a
+  // hanging vertex's follow its parents', x_h = sum_a w_ha x_a, so its
+  // columns go to its parents' with the weights, its rows are added to
+  // theirs (P^T J P, as the residuals are condensed), and its own rows are
+  // identities (increment zero; the solution is interpolated afterwards).
+  // The flow's matrix is condensed already (its constraints hold the
+  // hanging vertices); the tangent, the pore force and Q^T are not.
   template <int dim>
   void
   MonolithicCoupledStep<dim>::assemble_jacobian()
   {
-    const auto  &pd          = solid.peridynamic_solid();
-    const auto  &forces      = solid.force_state();
-    const auto  &frozen      = solid.frozen();
-    const auto  &A           = flow_step.matrix();
-    const auto  &Qt          = biot.transpose();
-    const auto  &Q           = biot.matrix();
-    const auto  &constraints = flow_step.constraints();
-    const double fluid_scale = -flow_step.scale() / solid_row_scale;
-    const bool   symmetric   = is_symmetric();
+    const auto  &pd            = solid.peridynamic_solid();
+    const auto  &forces        = solid.force_state();
+    const auto  &frozen        = solid.frozen();
+    const auto  &frozen_column = solid.frozen_columns();
+    const auto  *hanging_nodes = solid.hanging_vertices();
+    const auto  &A             = flow_step.matrix();
+    const auto  &Qt            = biot.transpose();
+    const auto  &Q             = biot.matrix();
+    const auto  &constraints   = flow_step.constraints();
+    const auto  &hanging       = flow_step.hanging_constraints();
+    const double fluid_scale   = -flow_step.scale() / solid_row_scale;
+    const bool   symmetric     = is_symmetric();
     jacobian.clear();
     std::vector<std::int32_t> columns, pore_columns,
       slot(pd.n_local_nodes(), -1);
@@ -71,14 +83,39 @@ namespace hfpd
     IndexSet frozen_dofs(dim * flow.dof_handler().n_dofs());
     for (std::size_t k = 0; k < pd.n_local_nodes(); ++k)
       for (unsigned int e = 0; e < dim; ++e)
-        if (frozen[dim * k + e])
+        if (frozen_column[dim * k + e])
           frozen_dofs.add_index(dim * pd.global_index[k] + e);
     frozen_dofs.compress();
-    const auto add = [&](const types::global_dof_index row,
-                         const types::global_dof_index column,
-                         const double                  value) {
-      if (!symmetric || column <= row)
-        jacobian.add(row, column, value);
+    const ParentUnknowns parents = prescribed_parents();
+
+    // The unknowns an entry's row or column stands for, with weights.
+    using Targets = std::vector<std::pair<types::global_dof_index, double>>;
+    Targets    rows, targets;
+    const auto itself = [](Targets &t, const types::global_dof_index index) {
+      t.assign(1, {index, 1.});
+    };
+    // The free unknowns of component c at the parents of hanging vertex g.
+    const auto to_parents =
+      [&](Targets &t, const types::global_dof_index g, const unsigned int c) {
+        const auto *entries = hanging.get_constraint_entries(g);
+        AssertThrow(entries != nullptr,
+                    ExcMessage("the hanging vertex " + std::to_string(g) +
+                               " has no constraint on this rank"));
+        t.clear();
+        for (const auto &[a, w] : *entries)
+          if (!parents.prescribed(block_index(a, c)))
+            t.emplace_back(block_index(a, c), w);
+      };
+    const auto add = [&](const Targets &to_rows,
+                         const Targets &to_columns,
+                         const double   value) {
+      for (const auto &[row, w_row] : to_rows)
+        for (const auto &[column, w_column] : to_columns)
+          if (!symmetric || column <= row)
+            jacobian.add(row, column, w_row * w_column * value);
+    };
+    const auto hangs = [&](const std::size_t k) {
+      return hanging_nodes != nullptr && hanging_nodes->hanging()[k];
     };
     for (std::size_t i = 0; i < pd.n_owned_nodes(); ++i)
       {
@@ -94,48 +131,115 @@ namespace hfpd
         for (unsigned int r = 0; r < dim; ++r)
           {
             const auto row = block_index(g, r);
-            if (frozen[dim * i + r])
-              {
-                jacobian.add(row, row, 1.);
-                continue;
-              }
+            if (hangs(i) || frozen[dim * i + r])
+              jacobian.add(row, row, 1.);
+            if (hangs(i))
+              to_parents(rows, g, r);
+            else if (frozen[dim * i + r])
+              continue;
+            else
+              itself(rows, row);
             // K = -dF/du, and -G = -dF/dp.
             for (std::size_t c = 0; c < columns.size(); ++c)
               for (unsigned int e = 0; e < dim; ++e)
-                if (!frozen[dim * columns[c] + e])
-                  add(row,
-                      block_index(pd.global_index[columns[c]], e),
+                {
+                  const auto k = columns[c];
+                  if (hangs(k))
+                    to_parents(targets, pd.global_index[k], e);
+                  else if (frozen[dim * k + e])
+                    continue;
+                  else
+                    itself(targets, block_index(pd.global_index[k], e));
+                  add(rows,
+                      targets,
                       blocks[dim * dim * c + r * dim + e] / solid_row_scale);
+                }
             for (std::size_t c = 0; c < pore_columns.size(); ++c)
-              jacobian.add(row,
-                           block_index(pd.global_index[pore_columns[c]], dim),
-                           -pore[dim * c + r] / solid_row_scale);
+              {
+                const auto k = pore_columns[c];
+                if (hangs(k))
+                  to_parents(targets, pd.global_index[k], dim);
+                else
+                  itself(targets, block_index(pd.global_index[k], dim));
+                add(rows, targets, -pore[dim * c + r] / solid_row_scale);
+              }
             if (conjugate_pore_force)
-              for_each_in_row(
-                Q, dim * g + r, [&](const auto j, const double q) {
-                  if (!constraints.is_constrained(j))
-                    add(row, block_index(j, dim), -q / solid_row_scale);
-                });
+              for_each_in_row(Q,
+                              dim * g + r,
+                              [&](const auto j, const double q) {
+                                if (hanging.is_constrained(j))
+                                  to_parents(targets, j, dim);
+                                else if (constraints.is_constrained(j))
+                                  return;
+                                else
+                                  itself(targets, block_index(j, dim));
+                                add(rows, targets, -q / solid_row_scale);
+                              });
           }
         // The fluid row as DarcyFlow assembled it (a prescribed pressure's
         // row is its diagonal alone), plus Q^T on the free rows.
         const auto row = block_index(g, dim);
-        if (constraints.is_constrained(g))
+        if (hanging.is_constrained(g))
+          {
+            jacobian.add(row, row, 1.);
+            to_parents(rows, g, dim);
+          }
+        else if (constraints.is_constrained(g))
           {
             jacobian.add(row, row, 1.);
             continue;
           }
-        for_each_in_row(A, g, [&](const auto j, const double a) {
-          if (!constraints.is_constrained(j))
-            add(row, block_index(j, dim), fluid_scale * a);
-        });
+        else
+          {
+            itself(rows, row);
+            for_each_in_row(A, g, [&](const auto j, const double a) {
+              if (!constraints.is_constrained(j) &&
+                  (!symmetric || j <= g)) // the condensed rows of DarcyFlow
+                jacobian.add(row, block_index(j, dim), fluid_scale * a);
+            });
+          }
         for_each_in_row(Qt, g, [&](const auto j, const double q) {
-          if (!frozen_dofs.is_element(j))
-            add(row,
-                block_index(j / dim, j % dim),
-                fluid_scale * q / flow_step.scale());
+          const auto v = j / dim;
+          if (hanging.is_constrained(v))
+            to_parents(targets, v, j % dim);
+          else if (frozen_dofs.is_element(j))
+            return;
+          else
+            itself(targets, block_index(v, j % dim));
+          add(rows, targets, fluid_scale * q / flow_step.scale());
         });
       }
+  }
+
+  template <int dim>
+  typename MonolithicCoupledStep<dim>::ParentUnknowns
+  MonolithicCoupledStep<dim>::prescribed_parents() const
+  {
+    ParentUnknowns result;
+    const auto    &hanging = flow_step.hanging_constraints();
+    if (solid.hanging_vertices() == nullptr)
+      return result;
+    const auto &pd          = solid.peridynamic_solid();
+    const auto &constraints = flow_step.constraints();
+    result.needed.set_size(owned.size());
+    for (const auto &line : hanging.get_lines())
+      for (const auto &entry : line.entries)
+        result.needed.add_range(block_index(entry.first, 0),
+                                block_index(entry.first, dim) + 1);
+    result.needed.compress();
+    TrilinosWrappers::MPI::Vector flags(owned, pd.communicator());
+    for (std::size_t i = 0; i < pd.n_owned_nodes(); ++i)
+      {
+        const auto g = pd.global_index[i];
+        for (unsigned int e = 0; e < dim; ++e)
+          flags[block_index(g, e)] = solid.frozen_columns()[dim * i + e];
+        flags[block_index(g, dim)] =
+          constraints.is_constrained(g) && !hanging.is_constrained(g);
+      }
+    flags.compress(VectorOperation::insert);
+    result.flags.reinit(owned, result.needed, pd.communicator());
+    result.flags = flags;
+    return result;
   }
 
   template <int dim>
@@ -357,15 +461,20 @@ namespace hfpd
         if (conjugate_pore_force)
           {
             biot.matrix().vmult(pore_force, p);
-            double norm2 = 0;
+            // Condensed as the residual is (a graded mesh).
+            std::vector<double> force(r_u.size(), 0.);
             for (std::size_t i = 0; i < pd.n_owned_nodes(); ++i)
               for (unsigned int d = 0; d < dim; ++d)
-                {
-                  double &r = r_u[dim * i + d];
-                  if (!solid.frozen()[dim * i + d])
-                    r += pore_force[dim * pd.global_index[i] + d];
-                  norm2 += r * r;
-                }
+                force[dim * i + d] = pore_force[dim * pd.global_index[i] + d];
+            solid.condense(force);
+            double norm2 = 0;
+            for (std::size_t k = 0; k < r_u.size(); ++k)
+              {
+                double &r = r_u[k];
+                if (!solid.frozen()[k])
+                  r += force[k];
+                norm2 += r * r;
+              }
             norm_u = std::sqrt(Utilities::MPI::sum(norm2, comm));
           }
         solid.displacement_change(u_old, du);
@@ -509,6 +618,8 @@ namespace hfpd
             p[g] += x[block_index(g, dim)];
           }
         p.compress(VectorOperation::insert);
+        // A hanging vertex's pressure from its parents' (a graded mesh).
+        flow_step.hanging_constraints().distribute(p);
         solid.set_free_displacement(u);
         p_ghosted = p;
         ++report.iterations;

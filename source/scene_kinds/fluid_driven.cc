@@ -62,14 +62,6 @@ namespace hfpd
         return true;
       }
 
-      /// The staggered and fixed-stress schemes: the monolithic step's u-p
-      /// system does not take the hanging vertices yet.
-      bool
-      accepts_graded_mesh() const override
-      {
-        return prm.fluid_driven.coupling_scheme != CouplingScheme::monolithic;
-      }
-
       /// The crack mouth: the two points half a cell either side of the
       /// crack the injection point lies on (the first initial crack; a
       /// horizontal crack if there is none).

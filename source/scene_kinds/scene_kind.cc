@@ -73,8 +73,8 @@ namespace hfpd
         std::to_string(scene.coarsening_levels) + ": scene kind '" +
         prm.scene.kind +
         "' does not run on a graded mesh yet (available in 'flow only', "
-        "'pressure driven' and staggered or fixed-stress 'fluid driven' "
-        "scenes); set it to 0 for a uniform mesh.");
+        "'pressure driven' and 'fluid driven' scenes); set it to 0 for a "
+        "uniform mesh.");
     if (scene.is_graded())
       for (unsigned int s = 0; s < 2 * dim; ++s)
         if (scene.solid_sides[s].type == SolidBoundaryType::traction)

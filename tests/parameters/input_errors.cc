@@ -146,7 +146,7 @@ main(int argc, char **argv)
               "\nend\nsubsection Geometry\n"
               " set Far-field coarsening levels = 3\nend\n");
   try_input(log,
-            "graded mesh in a monolithic fluid-driven scene",
+            "graded mesh in a monolithic fluid-driven scene (valid)",
             graded + "subsection Scene\n set Kind = fluid driven\nend\n"
                      "subsection Injection\n set Points = 0.5, 0.5\n"
                      " set Rates = 1e-4\nend\n"

@@ -127,6 +127,21 @@ namespace hfpd
     }
 
   private:
+    /// On a graded mesh: whether the unknowns at the hanging vertices'
+    /// parents are prescribed (a frozen displacement, a prescribed
+    /// pressure), for assemble_jacobian(); empty on a uniform mesh.
+    struct ParentUnknowns
+    {
+      IndexSet                      needed;
+      TrilinosWrappers::MPI::Vector flags; // ghosted on needed: 1 prescribed
+      bool
+      prescribed(const types::global_dof_index index) const
+      {
+        return flags.size() > 0 && flags[index] != 0;
+      }
+    };
+    ParentUnknowns
+    prescribed_parents() const;
     void
     assemble_jacobian();
     /// Assemble and factorise the Jacobian at the current state.

@@ -62,6 +62,13 @@ namespace hfpd
     {
       return flow.constraints;
     }
+    /// The hanging-node constraints alone (empty on a uniform mesh; on the
+    /// locally relevant DoFs).
+    const AffineConstraints<double> &
+    hanging_constraints() const
+    {
+      return flow.hanging;
+    }
     /// The pressure at the start of the assembled step (ghosted).
     const TrilinosWrappers::MPI::Vector &
     old_pressure() const
