@@ -7,6 +7,7 @@
 
 #include <hfpd/errors.h>
 #include <hfpd/linear_algebra/interleaved_numbering.h>
+#include <hfpd/peridynamics/hanging_vertices.h>
 #include <hfpd/peridynamics/newton_amg_solver.h>
 #include <hfpd/timer_section.h>
 
@@ -15,6 +16,7 @@
 #include <cmath>
 #include <malloc.h> // malloc_trim (glibc)
 #include <ml_MultiLevelPreconditioner.h>
+#include <unordered_map>
 
 namespace hfpd
 {
@@ -110,7 +112,11 @@ namespace hfpd
   // the rows are disjoint, instead of through set(), which is serial and
   // searches each column in its row. Frozen components get an identity row
   // (scaled like the diagonal) and a zero column, which keeps K symmetric
-  // positive definite.
+  // positive definite. On a graded mesh a hanging vertex's rows and columns
+  // are assembled as they are and then condensed (P^T K P), as the
+  // residual and the matrix-free product are: with identity rows instead,
+  // as before, the multigrid saw the hanging vertices as fixed, and GMRES
+  // took 64 iterations against 24 on the uniform mesh (Ex. 3, mesh 1).
   template <int dim>
   void
   NewtonAmgSolver<dim>::assemble()
@@ -118,6 +124,8 @@ namespace hfpd
     const auto       &solid   = problem.peridynamic_solid();
     const auto       &forces  = problem.force_state();
     const auto       &frozen  = problem.frozen();
+    const auto       &columns = problem.frozen_columns();
+    const auto       *hanging = problem.hanging_vertices();
     const std::size_t n_owned = solid.n_owned_nodes();
     const auto       &owned   = solid.node_dof_handler().locally_owned_dofs();
     const auto        first   = first_owned(owned);
@@ -167,7 +175,8 @@ namespace hfpd
                          ExcInternalError());
                   return values[s.position[column]];
                 };
-                if (frozen[dim * i + r])
+                if (frozen[dim * i + r] &&
+                    !(hanging != nullptr && hanging->hanging()[i]))
                   {
                     const double diagonal =
                       s.blocks[r * dim + r]; // slot 0 is i
@@ -176,13 +185,29 @@ namespace hfpd
                   }
                 for (std::size_t c = 0; c < s.columns.size(); ++c)
                   for (unsigned int e = 0; e < dim; ++e)
-                    if (!frozen[dim * s.columns[c] + e])
+                    if (!columns[dim * s.columns[c] + e])
                       value(dim * s.columns[c] + e) =
                         s.blocks[dim * dim * c + r * dim + e];
               }
           }
       },
       256);
+    if (hanging != nullptr)
+      {
+        // A parent whose component is prescribed takes no share: its
+        // increment is zero. The parents are local (they are vertices of
+        // the cells around the hanging vertex, which its row needs).
+        std::unordered_map<types::global_dof_index, std::size_t> local;
+        for (std::size_t k = 0; k < solid.n_local_nodes(); ++k)
+          local[solid.global_index[k]] = k;
+        const auto &lines = hanging->condensation_rows();
+        lines.prolongation(
+          [&](const auto j) {
+            return columns[dim * local.at(j / dim) + j % dim];
+          },
+          prolongation);
+        lines.condense_matrix(prolongation, matrix, condensed);
+      }
     if (matrix_free)
       {
         TrilinosWrappers::MPI::Vector diagonal(owned_dofs,
@@ -253,7 +278,14 @@ namespace hfpd
     list.set("null space: dimension", static_cast<int>(n_modes));
     list.set("null space: vectors", null_space.data());
     amg = std::make_unique<TrilinosWrappers::PreconditionAMG>();
-    amg->initialize(matrix, list);
+    amg->initialize(system_matrix(), list);
+  }
+
+  template <int dim>
+  const TrilinosWrappers::SparseMatrix &
+  NewtonAmgSolver<dim>::system_matrix() const
+  {
+    return problem.hanging_vertices() != nullptr ? condensed : matrix;
   }
 
   template <int dim>
@@ -336,7 +368,7 @@ namespace hfpd
             if (matrix_free)
               linear_solve(*tangent);
             else
-              linear_solve(matrix);
+              linear_solve(system_matrix());
           }
         catch (const std::exception &)
           {
@@ -382,7 +414,8 @@ namespace hfpd
   std::size_t
   NewtonAmgSolver<dim>::memory_consumption() const
   {
-    return matrix.memory_consumption() + null_space.size() * sizeof(double);
+    return matrix.memory_consumption() + condensed.memory_consumption() +
+           null_space.size() * sizeof(double);
   }
 
   template class NewtonAmgSolver<2>;

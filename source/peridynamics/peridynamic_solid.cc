@@ -370,35 +370,57 @@ namespace hfpd
   PeridynamicSolid<dim>::largest_intact_stretch(
     const std::vector<double> &u) const
   {
+    // Mirror bonds of a symmetric scene have the same stretch up to
+    // round-off, which would pick either: within 1e-9 of each other the
+    // bond whose ends come first (x, then y, then z) wins, on any
+    // partition.
+    const auto better = [](const BondStretch &a, const BondStretch &b) {
+      const double tie =
+        1e-9 * std::max(std::abs(a.stretch), std::abs(b.stretch));
+      if (std::abs(a.stretch - b.stretch) > tie)
+        return a.stretch > b.stretch;
+      for (unsigned int d = 0; d < 2 * dim; ++d)
+        {
+          const double x = d < dim ? a.from[d] : a.to[d - dim];
+          const double y = d < dim ? b.from[d] : b.to[d - dim];
+          if (x != y)
+            return x < y;
+        }
+      return false;
+    };
     BondStretch largest{-1e300, Point<dim>(), Point<dim>()};
     for (std::size_t i = 0; i < n_owned_nodes(); ++i)
       for (auto k = bonds.offsets[i]; k < bonds.offsets[i + 1]; ++k)
         if (!bonds.broken[k] && breakable(i, k))
           {
-            const double s = bond_stretch(i, k, u);
-            if (s > largest.stretch)
-              {
-                // The end with the smaller global index first, as from
-                // either end and on any partition.
-                const std::size_t j     = bonds.neighbour[k];
-                const bool        first = global_index[i] < global_index[j];
-                largest = {s, position[first ? i : j], position[first ? j : i]};
-              }
+            // The end with the smaller global index first, as from
+            // either end and on any partition.
+            const std::size_t j     = bonds.neighbour[k];
+            const bool        first = global_index[i] < global_index[j];
+            const BondStretch bond{bond_stretch(i, k, u),
+                                   position[first ? i : j],
+                                   position[first ? j : i]};
+            if (better(bond, largest))
+              largest = bond;
           }
-    // The rank that holds the largest sends its bond's ends.
-    const auto all = Utilities::MPI::min_max_avg(largest.stretch, comm);
-    std::vector<double> ends(2 * dim);
+    std::vector<double> mine(1 + 2 * dim);
+    mine[0] = largest.stretch;
     for (unsigned int d = 0; d < dim; ++d)
       {
-        ends[d]       = largest.from[d];
-        ends[dim + d] = largest.to[d];
+        mine[1 + d]       = largest.from[d];
+        mine[1 + dim + d] = largest.to[d];
       }
-    ends = Utilities::MPI::broadcast(comm, ends, all.max_index);
-    BondStretch result{all.max, Point<dim>(), Point<dim>()};
-    for (unsigned int d = 0; d < dim; ++d)
+    BondStretch result{-1e300, Point<dim>(), Point<dim>()};
+    for (const auto &other : Utilities::MPI::all_gather(comm, mine))
       {
-        result.from[d] = ends[d];
-        result.to[d]   = ends[dim + d];
+        BondStretch candidate{other[0], Point<dim>(), Point<dim>()};
+        for (unsigned int d = 0; d < dim; ++d)
+          {
+            candidate.from[d] = other[1 + d];
+            candidate.to[d]   = other[1 + dim + d];
+          }
+        if (better(candidate, result))
+          result = candidate;
       }
     return result;
   }

@@ -12,6 +12,7 @@
 #include <deal.II/lac/trilinos_sparse_matrix.h>
 #include <deal.II/lac/trilinos_vector.h>
 
+#include <functional>
 #include <vector>
 
 namespace hfpd
@@ -48,6 +49,24 @@ namespace hfpd
     /// r_a += sum_h w_ha r_h, then r_h = 0: the rows of P^T r. Collective.
     void
     condense(TrilinosWrappers::MPI::Vector &r) const;
+
+    /// @p P on the free unknowns: the identity on the rows of the vertices
+    /// that do not hang, w_ha on a hanging vertex's rows, where
+    /// @p prescribed (a global interleaved index of a parent) says
+    /// whether that parent's unknown is prescribed, which takes no share
+    /// (its increment is zero).
+    void
+    prolongation(const std::function<bool(types::global_dof_index)> &prescribed,
+                 TrilinosWrappers::SparseMatrix                     &P) const;
+
+    /// @p result = P^T @p M P with prolongation()'s P, plus M's own
+    /// diagonal on the hanging rows (whose rows and columns P^T M P leaves
+    /// zero, and whose increments are then zero): the system of the
+    /// conforming space, as a matrix for a multigrid or a solve. Collective.
+    void
+    condense_matrix(const TrilinosWrappers::SparseMatrix &prolongation,
+                    const TrilinosWrappers::SparseMatrix &M,
+                    TrilinosWrappers::SparseMatrix       &result) const;
 
   private:
     unsigned int            components;

@@ -31,6 +31,13 @@ namespace hfpd
       return is_hanging;
     }
 
+    /// The hanging-node lines on the interleaved displacement DoFs.
+    const HangingNodeCondensation &
+    condensation_rows() const
+    {
+      return condensation;
+    }
+
     types::global_dof_index
     n_global_hanging() const
     {

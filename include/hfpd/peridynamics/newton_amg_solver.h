@@ -61,11 +61,18 @@ namespace hfpd
     void
     build_preconditioner();
 
-    QuasiStaticSolver<dim>                            &problem;
-    const bool                                         matrix_free;
-    std::unique_ptr<OsbTangentOperator<dim>>           tangent;
-    IndexSet                                           owned_dofs;
-    TrilinosWrappers::SparseMatrix                     matrix;
+    QuasiStaticSolver<dim>                  &problem;
+    const bool                               matrix_free;
+    std::unique_ptr<OsbTangentOperator<dim>> tangent;
+    IndexSet                                 owned_dofs;
+    TrilinosWrappers::SparseMatrix           matrix;
+    /// On a graded mesh: P^T matrix P (the hanging vertices' rows and
+    /// columns to their parents'), which the multigrid is built on (and,
+    /// with the assembled tangent, the operator), and P itself.
+    TrilinosWrappers::SparseMatrix condensed, prolongation;
+    /// The matrix the multigrid is built on: condensed or matrix.
+    const TrilinosWrappers::SparseMatrix                                                    &
+    system_matrix() const;
     std::unique_ptr<TrilinosWrappers::PreconditionAMG> amg;
     unsigned int amg_revision = 0; // the tangent revision amg is built for
     std::vector<double> null_space;
