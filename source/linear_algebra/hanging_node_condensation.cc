@@ -163,8 +163,7 @@ namespace hfpd
       {
         const auto [n, values]            = row_of(l);
         const types::global_dof_index row = PtMP.GRID(l);
-        for (int k = 0; k < n; ++k)
-          result.set(row, columns[k], values[k]);
+        result.set(row, n, columns.data(), values);
       }
     result.compress(VectorOperation::insert);
     for (std::size_t i = 0; i < is_hanging.size(); ++i)

@@ -114,9 +114,10 @@ namespace hfpd
   // (scaled like the diagonal) and a zero column, which keeps K symmetric
   // positive definite. On a graded mesh a hanging vertex's rows and columns
   // are assembled as they are and then condensed (P^T K P), as the
-  // residual and the matrix-free product are: with identity rows instead,
-  // as before, the multigrid saw the hanging vertices as fixed, and GMRES
-  // took 64 iterations against 24 on the uniform mesh (Ex. 3, mesh 1).
+  // residual and the matrix-free product are: with identity rows instead
+  // the multigrid sees the hanging vertices as fixed, and GMRES takes 64
+  // iterations against 23 on the uniform mesh (Ex. 3, mesh 1; 21 with
+  // the condensed matrix).
   template <int dim>
   void
   NewtonAmgSolver<dim>::assemble()
