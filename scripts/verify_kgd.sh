@@ -8,8 +8,8 @@
 # viscosity-dominated solution of an impermeable rock; growth exponents over
 # 2-10 s; advance events), its wall time and the figure of l(t), CMOD(t)
 # and p_inj(t) against that solution (doc/figures/kgd_history.png).
-# At dt = 1e-2 s about 45 min for kgd and 15 min for kgd_impermeable on one
-# rank of this machine.
+# At dt = 1e-2 s: kgd 9 min on 2 ranks of this machine alone (22 min on 1
+# rank, shared), kgd_impermeable 35 min on 1 rank, shared.
 # Usage (after scripts/hfpd.sh builds hfpd; NP=1 for one rank, SCENES to
 # choose, e.g. SCENES=kgd_impermeable):
 #   bash scripts/verify_kgd.sh [DT ...]
