@@ -105,6 +105,24 @@ namespace hfpd
         local_column[dim * k + e] =
           K.LCID(static_cast<int>(dim * solid.global_index[k] + e));
     pattern_zone_revision = problem.zone_revision();
+    if (const auto *hanging = problem.hanging_vertices())
+      {
+        // A parent whose component is prescribed takes no share: its
+        // increment is zero. The parents are local (they are vertices of
+        // the cells around the hanging vertex, which its row needs), and
+        // their prescribed components do not change during a run (fixed
+        // sides; the detached nodes lie in the PD zone, which no hanging
+        // vertex is near).
+        std::unordered_map<types::global_dof_index, std::size_t> local;
+        for (std::size_t k = 0; k < solid.n_local_nodes(); ++k)
+          local[solid.global_index[k]] = k;
+        const auto &columns = problem.frozen_columns();
+        hanging->condensation_rows().prolongation(
+          [&](const auto j) {
+            return columns[dim * local.at(j / dim) + j % dim];
+          },
+          prolongation);
+      }
   }
 
   // The pattern is fixed, so the values are written straight into the rows
@@ -194,21 +212,9 @@ namespace hfpd
       },
       256);
     if (hanging != nullptr)
-      {
-        // A parent whose component is prescribed takes no share: its
-        // increment is zero. The parents are local (they are vertices of
-        // the cells around the hanging vertex, which its row needs).
-        std::unordered_map<types::global_dof_index, std::size_t> local;
-        for (std::size_t k = 0; k < solid.n_local_nodes(); ++k)
-          local[solid.global_index[k]] = k;
-        const auto &lines = hanging->condensation_rows();
-        lines.prolongation(
-          [&](const auto j) {
-            return columns[dim * local.at(j / dim) + j % dim];
-          },
-          prolongation);
-        lines.condense_matrix(prolongation, matrix, condensed);
-      }
+      hanging->condensation_rows().condense_matrix(prolongation,
+                                                   matrix,
+                                                   condensed);
     if (matrix_free)
       {
         TrilinosWrappers::MPI::Vector diagonal(owned_dofs,

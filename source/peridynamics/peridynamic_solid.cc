@@ -393,11 +393,14 @@ namespace hfpd
       for (auto k = bonds.offsets[i]; k < bonds.offsets[i + 1]; ++k)
         if (!bonds.broken[k] && breakable(i, k))
           {
+            const double s = bond_stretch(i, k, u);
+            if (s < largest.stretch - 1e-9 * std::abs(largest.stretch))
+              continue; // no candidate: skip building its ends
             // The end with the smaller global index first, as from
             // either end and on any partition.
             const std::size_t j     = bonds.neighbour[k];
             const bool        first = global_index[i] < global_index[j];
-            const BondStretch bond{bond_stretch(i, k, u),
+            const BondStretch bond{s,
                                    position[first ? i : j],
                                    position[first ? j : i]};
             if (better(bond, largest))

@@ -60,6 +60,9 @@ namespace hfpd
     assemble();
     void
     build_preconditioner();
+    /// The matrix the multigrid is built on: condensed or matrix.
+    const TrilinosWrappers::SparseMatrix &
+    system_matrix() const;
 
     QuasiStaticSolver<dim>                  &problem;
     const bool                               matrix_free;
@@ -68,11 +71,9 @@ namespace hfpd
     TrilinosWrappers::SparseMatrix           matrix;
     /// On a graded mesh: P^T matrix P (the hanging vertices' rows and
     /// columns to their parents'), which the multigrid is built on (and,
-    /// with the assembled tangent, the operator), and P itself.
-    TrilinosWrappers::SparseMatrix condensed, prolongation;
-    /// The matrix the multigrid is built on: condensed or matrix.
-    const TrilinosWrappers::SparseMatrix                                                    &
-    system_matrix() const;
+    /// with the assembled tangent, the operator), and P itself (built with
+    /// the pattern).
+    TrilinosWrappers::SparseMatrix                     condensed, prolongation;
     std::unique_ptr<TrilinosWrappers::PreconditionAMG> amg;
     unsigned int amg_revision = 0; // the tangent revision amg is built for
     std::vector<double> null_space;
