@@ -205,9 +205,10 @@ namespace hfpd
     print_banner();
 
     TimeGrid   time(prm, check ? check->stop_times() : std::vector<double>());
-    const auto at_step = [&](const unsigned int step) {
+    // Names the step by the time it reaches, as the statistics do.
+    const auto at_step = [](const unsigned int step, const double t) {
       std::ostringstream s;
-      s << "step " << step << " (t = " << time.current() << " s): ";
+      s << "step " << step << " (t = " << t << " s): ";
       return s.str();
     };
     // The kind's state at t = 0+, if it has one (consolidation: the
@@ -224,7 +225,7 @@ namespace hfpd
       }
     catch (const NumericalError &e)
       {
-        throw NumericalError(at_step(0) + e.what());
+        throw NumericalError(at_step(0, time.current()) + e.what());
       }
     output->write_vtu(0.);
     if (!is_quiet())
@@ -242,7 +243,8 @@ namespace hfpd
           }
         catch (const NumericalError &e)
           {
-            throw NumericalError(at_step(step) + e.what());
+            throw NumericalError(at_step(step, time.current() + dt) +
+                                 e.what());
           }
         time.advance(dt);
         if (kind->updates_properties())

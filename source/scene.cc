@@ -172,7 +172,7 @@ namespace hfpd
     natural_cracks =
       parse_cracks(prm.cracks.natural_cracks, "Cracks/Natural cracks");
 
-    zone_growth_margin = prm.peridynamics.zone_growth_margin;
+    parse_growth_margin(prm.peridynamics.zone_growth_margin);
     parse_pd_zone(prm.peridynamics.pd_zone);
 
     coarsening_levels = g.coarsening_levels;
@@ -420,16 +420,48 @@ namespace hfpd
   }
 
   template <int dim>
+  void
+  Scene<dim>::parse_growth_margin(const std::string &text)
+  {
+    const std::string entry = "entry 'Peridynamics/PD zone growth margin' = '" +
+                              text + "'";
+    const auto values = split(text, ',');
+    if (values.size() != 1 && values.size() != dim)
+      throw InputError(entry + ": give one length for every axis or " +
+                       std::to_string(dim) + " (one per axis), not " +
+                       std::to_string(values.size()) + ".");
+    for (unsigned int d = 0; d < dim; ++d)
+      {
+        const std::string &v = values[values.size() == 1 ? 0 : d];
+        double             m = 0;
+        try
+          {
+            m = Utilities::string_to_double(v);
+          }
+        catch (...)
+          {
+            throw InputError(entry + ": '" + v + "' is not a number.");
+          }
+        if (!(m >= 0) || !std::isfinite(m))
+          throw InputError(entry + ": " + v +
+                           " is negative; a margin is a length >= 0.");
+        zone_growth_margin[d] = m;
+      }
+    zone_growth_margin_text = text;
+  }
+
+  template <int dim>
   std::vector<std::pair<Point<dim>, Point<dim>>>
-  Scene<dim>::widened_zone(const double width) const
+  Scene<dim>::widened_zone(const double extra) const
   {
     std::vector<std::pair<Point<dim>, Point<dim>>> region;
     for (auto [low, high] : pd_zone)
       {
         for (unsigned int d = 0; d < dim; ++d)
           {
-            low[d]  = std::max(lower_left[d], low[d] - width);
-            high[d] = std::min(upper_right[d], high[d] + width);
+            const double width = zone_growth_margin[d] + extra;
+            low[d]             = std::max(lower_left[d], low[d] - width);
+            high[d]            = std::min(upper_right[d], high[d] + width);
           }
         region.emplace_back(low, high);
       }
@@ -560,7 +592,7 @@ namespace hfpd
       }
     if (grows_zone() && pd_zone.empty())
       throw InputError("entry 'Peridynamics/PD zone growth margin' = " +
-                       to_string(zone_growth_margin) +
+                       zone_growth_margin_text +
                        " needs a PD zone to grow: set 'Peridynamics/PD "
                        "zone', or set the margin to 0.");
     // Only bonds between PD nodes break, and a crack cuts every bond across

@@ -49,7 +49,7 @@ namespace hfpd
     std::vector<std::pair<Point<dim>, Point<dim>>>
     fine_region() const
     {
-      return widened_zone(zone_growth_margin + 2 * horizon);
+      return widened_zone(2 * horizon);
     }
 
     /// The largest per-axis gap between the box [@p a, @p b] and the
@@ -80,7 +80,7 @@ namespace hfpd
     bool
     grows_zone() const
     {
-      return zone_growth_margin > 0;
+      return zone_growth_margin.norm() > 0;
     }
 
     /// Where the zone may grow: its boxes widened by the margin, clipped
@@ -88,7 +88,7 @@ namespace hfpd
     std::vector<std::pair<Point<dim>, Point<dim>>>
     growth_region() const
     {
-      return widened_zone(zone_growth_margin);
+      return widened_zone(0);
     }
 
     /// Where nodes carry their bond families in a hybrid solid: within a
@@ -99,7 +99,7 @@ namespace hfpd
     std::vector<std::pair<Point<dim>, Point<dim>>>
     family_region() const
     {
-      return widened_zone(zone_growth_margin + family_radius);
+      return widened_zone(family_radius);
     }
 
     /// Whether @p p lies in one of @p boxes (two opposite corners, lower
@@ -179,8 +179,10 @@ namespace hfpd
     bool partial_volumes = false;
     /// The boxes of 'Peridynamics/PD zone' (empty: PD everywhere).
     std::vector<std::pair<Point<dim>, Point<dim>>> pd_zone;
-    /// 'Peridynamics/PD zone growth margin' (0: the zone does not grow).
-    double                         zone_growth_margin = 0;
+    /// 'Peridynamics/PD zone growth margin' per axis (0: the zone does not
+    /// grow), and the entry as written, for messages.
+    Tensor<1, dim>                 zone_growth_margin;
+    std::string                    zone_growth_margin_text = "0";
     std::vector<LineSegment>       initial_cracks;
     std::vector<LineSegment>       natural_cracks;
     std::array<FlowSide, 2 * dim>  flow_sides;
@@ -211,10 +213,14 @@ namespace hfpd
     std::vector<SampleLine>            sample_lines;
 
   private:
-    /// The PD zone's boxes widened by @p width on every side, clipped to
-    /// the domain.
+    /// The PD zone's boxes widened by the growth margin and @p extra on
+    /// every side, clipped to the domain.
     std::vector<std::pair<Point<dim>, Point<dim>>>
-    widened_zone(const double width) const;
+    widened_zone(const double extra) const;
+
+    /// Parse 'Peridynamics/PD zone growth margin': one length or dim.
+    void
+    parse_growth_margin(const std::string &text);
 
     /// Parse and check 'Peridynamics/PD zone' against the box, the horizon
     /// and the cracks (which must be parsed first).

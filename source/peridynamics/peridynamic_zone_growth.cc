@@ -195,7 +195,7 @@ namespace hfpd
               << stretch_limit
               << ", but that lies beyond 'Peridynamics/PD zone growth "
                  "margin' = "
-              << scene.zone_growth_margin
+              << scene.zone_growth_margin_text
               << " m; widen the margin or the PD zone.";
             throw NumericalError(s.str());
           }

@@ -49,16 +49,18 @@ namespace hfpd
     prm.add_parameter(
       "PD zone growth margin",
       zone_growth_margin,
-      "How far the PD zone may grow beyond its boxes [m]; 0: it stays as "
-      "given. With a margin, the cells of size dx cover the boxes widened "
-      "by the margin and 2 delta, and after each converged solid solve a "
-      "finite element vertex becomes a PD node once it lies within 'PD "
-      "zone growth radius' horizons of a node that has damage or an intact "
-      "bond stretched beyond 'PD zone growth stretch' s_c (the zone grows by "
-      "boxes around such nodes; the solid is solved again when it grew). A "
-      "zone that would grow beyond the margin stops the run (the mesh is "
-      "not refined during a run yet).",
-      Double(0));
+      "How far the PD zone may grow beyond its boxes [m]: one length for "
+      "every axis, or one per axis ('mx, my' in 2D, 'mx, my, mz' in 3D), "
+      "so that a crack that runs along x needs no margin across it; 0: "
+      "it stays as given. With a margin, the cells of size dx cover the "
+      "boxes widened by the margin and 2 delta, and after each converged "
+      "solid solve a finite element vertex becomes a PD node once it lies "
+      "within 'PD zone growth radius' horizons of a node that has damage or "
+      "an intact bond stretched beyond 'PD zone growth stretch' s_c (the "
+      "zone grows by boxes around such nodes; the solid is solved again "
+      "when it grew). A zone that would grow beyond the margin stops the "
+      "run (the mesh is not refined during a run yet).",
+      Anything());
     prm.add_parameter("PD zone growth radius",
                       zone_growth_radius,
                       "The half-width, in horizons, of the box around a "

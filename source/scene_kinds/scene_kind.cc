@@ -62,7 +62,7 @@ namespace hfpd
       {
         std::ostringstream s;
         s << "entry 'Peridynamics/PD zone growth margin' = "
-          << scene.zone_growth_margin << ": scene kind '" << prm.scene.kind
+          << scene.zone_growth_margin_text << ": scene kind '" << prm.scene.kind
           << "' solves no solid, whose stretch and damage would grow the "
              "zone; set the margin to 0.";
         throw InputError(s.str());

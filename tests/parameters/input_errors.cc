@@ -174,6 +174,20 @@ main(int argc, char **argv)
               "subsection Peridynamics\n set PD zone = 0.3, 0.4 : 0.7, 0.6"
               "\n set PD zone growth margin = -0.1\nend\n");
   try_input(log,
+            "PD zone growth margin with three lengths in 2D",
+            pressure_driven +
+              "subsection Peridynamics\n set PD zone = 0.3, 0.4 : 0.7, 0.6"
+              "\n set PD zone growth margin = 0.1, 0.1, 0.1\nend\n");
+  try_input(log,
+            "PD zone growth margin that is not a number",
+            pressure_driven +
+              "subsection Peridynamics\n set PD zone = 0.3, 0.4 : 0.7, 0.6"
+              "\n set PD zone growth margin = 0.1, wide\nend\n");
+  try_input(log,
+            "PD zone growth margin per axis around the crack (valid)",
+            graded + "subsection Peridynamics\n"
+                     " set PD zone growth margin = 0.1, 0\nend\n");
+  try_input(log,
             "PD zone growth around the crack on a graded mesh (valid)",
             graded + "subsection Peridynamics\n"
                      " set PD zone growth margin = 0.1\nend\n");

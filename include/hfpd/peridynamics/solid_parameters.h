@@ -33,11 +33,11 @@ namespace hfpd
     /// Boxes (two opposite corners each) where the solid is PD; empty: the
     /// whole box. Scene<dim> turns them into boxes and checks them.
     std::string pd_zone;
-    /// How far the PD zone may grow beyond its boxes [m] (0: it does not
-    /// grow), around which nodes (within 'PD zone growth radius' horizons
-    /// of a node with damage or a bond stretched beyond 'PD zone growth
-    /// stretch' s_c).
-    double zone_growth_margin  = 0;
+    /// How far the PD zone may grow beyond its boxes [m]: one length, or
+    /// one per axis (0: it does not grow); Scene<dim> parses it. It grows
+    /// around the nodes with damage or a bond stretched beyond 'PD zone
+    /// growth stretch' s_c, by 'PD zone growth radius' horizons.
+    std::string zone_growth_margin = "0";
     double zone_growth_radius  = 3;
     double zone_growth_stretch = 0.5;
 
