@@ -32,7 +32,7 @@ namespace hfpd
           QuasiStaticSolver<dim>::BiotCoefficients::none() :
           solid.rock_biot_coefficients())
     , direct(solid.peridynamic_solid().communicator(),
-             conjugate_pore_force ?
+             is_symmetric() ?
                SparseDirectMumps::Symmetry::symmetric_indefinite :
                SparseDirectMumps::Symmetry::general)
   {

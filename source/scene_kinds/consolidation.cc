@@ -41,6 +41,28 @@ namespace hfpd
         return true;
       }
 
+      /// Bonds do not break here (nothing calls for growth).
+      void
+      check_scene(const Scene<dim> &scene) const override
+      {
+        if (scene.grows_zone())
+          throw InputError(
+            "entry 'Peridynamics/PD zone growth margin' = " +
+            scene.zone_growth_margin_text +
+            ": scene kind 'consolidation' breaks no bonds, so its PD zone "
+            "does not grow; set the margin to 0 and give the zone in 'PD "
+            "zone'.");
+      }
+
+      /// MonolithicCoupledStep takes the finite element rows' tangent and
+      /// pore force blocks from OsbForceState, and condenses the hanging
+      /// vertices of a graded mesh.
+      bool
+      accepts_hybrid_solid() const override
+      {
+        return true;
+      }
+
       void
       setup(SceneFields<dim> &f) override
       {

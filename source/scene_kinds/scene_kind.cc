@@ -52,12 +52,22 @@ namespace hfpd
         "' cannot find the plate's displacement; a force-loaded rigid "
         "plate is available in 'consolidation' and one-way 'pressure "
         "driven' scenes (or use 'Plate load = displacement').");
+    if (prm.solid.pore_pressure_force ==
+          PorePressureForce::peridynamic_dilatation &&
+        scene.is_hybrid())
+      throw InputError(
+        "entry 'Solid/Pore pressure force' = peridynamic dilatation, with "
+        "'Peridynamics/PD zone' = '" +
+        prm.peridynamics.pd_zone +
+        "': the finite element vertices carry no families whose dilatation "
+        "it would take; use 'finite element' (Q p on every row, PD and "
+        "finite element alike) or 'peridynamic'.");
     if (scene.is_hybrid() && !accepts_hybrid_solid())
       throw InputError(
         "entry 'Peridynamics/PD zone' = '" + prm.peridynamics.pd_zone +
         "': scene kind '" + prm.scene.kind +
-        "' cannot take a hybrid solid (it is available in 'flow only', "
-        "'pressure driven' and 'fluid driven' scenes); leave the entry empty for PD everywhere.");
+        "' cannot take a hybrid solid; leave the entry empty for PD "
+        "everywhere.");
     if (scene.grows_zone() && !needs_solid())
       {
         std::ostringstream s;
@@ -72,9 +82,8 @@ namespace hfpd
         "entry 'Geometry/Far-field coarsening levels' = " +
         std::to_string(scene.coarsening_levels) + ": scene kind '" +
         prm.scene.kind +
-        "' does not run on a graded mesh yet (available in 'flow only', "
-        "'pressure driven' and 'fluid driven' scenes); set it to 0 for a "
-        "uniform mesh.");
+        "' does not run on a graded mesh yet; set it to 0 for a uniform "
+        "mesh.");
     if (scene.is_graded())
       for (unsigned int s = 0; s < 2 * dim; ++s)
         if (scene.solid_sides[s].type == SolidBoundaryType::traction)

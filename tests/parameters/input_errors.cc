@@ -119,13 +119,22 @@ main(int argc, char **argv)
             pressure_driven +
               "subsection Peridynamics\n set PD zone = 0.41, 0.2 : 0.8, 0.8"
               "\nend\n");
+  const std::string consolidation_zone =
+    "subsection Scene\n set Kind = consolidation\nend\n"
+    "subsection Solid boundary conditions\n subsection Left\n"
+    "  set Type = fixed\n end\nend\n"
+    "subsection Peridynamics\n set PD zone = 0.2, 0.2 : 0.8, 0.8\n"
+    "end\n";
+  try_input(log, "PD zone in a consolidation scene (valid)", consolidation_zone);
   try_input(log,
-            "PD zone in a scene kind without a hybrid solid",
-            "subsection Scene\n set Kind = consolidation\nend\n"
-            "subsection Solid boundary conditions\n subsection Left\n"
-            "  set Type = fixed\n end\nend\n"
-            "subsection Peridynamics\n set PD zone = 0.2, 0.2 : 0.8, 0.8\n"
-            "end\n");
+            "PD zone with the PD dilatation's pore force",
+            consolidation_zone + "subsection Solid\n"
+                                 " set Pore pressure force = peridynamic "
+                                 "dilatation\nend\n");
+  try_input(log,
+            "PD zone growth in a consolidation scene",
+            consolidation_zone + "subsection Peridynamics\n"
+                                 " set PD zone growth margin = 0.1\nend\n");
   try_input(log,
             "PD zone around the crack (valid)",
             pressure_driven +

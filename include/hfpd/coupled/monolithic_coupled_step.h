@@ -109,7 +109,8 @@ namespace hfpd
             const unsigned int                     step);
 
     /// The size of the u-p system, whether it is factorised as LDL^T
-    /// (a conjugate pore force) or LU, and the factors' entries.
+    /// (a conjugate pore force on an all-PD solid; the splice of a hybrid
+    /// one is not symmetric) or LU, and the factors' entries.
     types::global_dof_index
     n_unknowns() const
     {
@@ -118,7 +119,8 @@ namespace hfpd
     bool
     is_symmetric() const
     {
-      return conjugate_pore_force;
+      return conjugate_pore_force &&
+             !solid.peridynamic_solid().has_finite_element_nodes();
     }
     long long
     factor_entries() const
