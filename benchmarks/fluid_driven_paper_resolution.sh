@@ -68,7 +68,7 @@ print("|---|---|---|---|---|---|---|---|---|---|")
 for n, r in (("exact", ranks), ("inexact", ranks), ("scene", ranks), ("scene_1rank", "1")):
     log = (out / f"{n}.log").read_text()
     m = re.search(r"Wall time: ([0-9.]+)", log)
-    cg = re.search(r"\| solid: CG +\| +\d+ \| +([0-9.]+)s", log)
+    cg = re.search(r"\| solid: (?:CG|linear solve) +\| +\d+ \| +([0-9.]+)s", log)
     x = rows(n)
     k = min(len(x), len(ref))
     def diff(q):

@@ -100,4 +100,17 @@ for name in sys.argv[2:]:
             measures += f", max crack_x_max difference {worst / dx:.1f} dx"
             measures += f", all-PD wall / hybrid wall = {float(wall[ref]) / float(wall[name]):.2f}"
     print(f"| {name} | {pd} | {vertices} | {float(wall[name]):.1f} | {memory} | {measures} |")
+# The Ex. 5 pairs at every 0.5 s they reached: p_inj and the crack's tip.
+for name in sys.argv[2:]:
+    if not (name.startswith("ex5") and name.endswith("_hybrid")):
+        continue
+    ref = name.replace("_hybrid", "_all_pd")
+    a, b = history(ref), history(name)
+    ax, bx = history(ref, "crack_x_max"), history(name, "crack_x_max")
+    print(f"\n{name} against {ref}:\n")
+    print("| t [s] | p_inj all PD [MPa] | p_inj hybrid [MPa] | difference | crack tip x all PD / hybrid [m] |")
+    print("|---|---|---|---|---|")
+    for t in ["0.1", "0.5", "1", "1.5", "2", "2.4"]:
+        if t in a and t in b:
+            print(f"| {t} | {a[t] / 1e6:.4f} | {b[t] / 1e6:.4f} | {100 * (b[t] / a[t] - 1):+.2f} % | {ax[t]:.3f} / {bx[t]:.3f} |")
 PY

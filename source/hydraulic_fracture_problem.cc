@@ -204,7 +204,7 @@ namespace hfpd
     output->open(prm_handler, columns, check != nullptr);
     print_banner();
 
-    TimeGrid   time(prm, check ? check->stop_times() : std::vector<double>());
+    TimeGrid time(prm, check ? check->stop_times() : std::vector<double>());
     // Names the step by the time it reaches, as the statistics do.
     const auto at_step = [](const unsigned int step, const double t) {
       std::ostringstream s;
@@ -243,8 +243,7 @@ namespace hfpd
           }
         catch (const NumericalError &e)
           {
-            throw NumericalError(at_step(step, time.current() + dt) +
-                                 e.what());
+            throw NumericalError(at_step(step, time.current() + dt) + e.what());
           }
         time.advance(dt);
         if (kind->updates_properties())

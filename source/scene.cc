@@ -423,8 +423,8 @@ namespace hfpd
   void
   Scene<dim>::parse_growth_margin(const std::string &text)
   {
-    const std::string entry = "entry 'Peridynamics/PD zone growth margin' = '" +
-                              text + "'";
+    const std::string entry =
+      "entry 'Peridynamics/PD zone growth margin' = '" + text + "'";
     const auto values = split(text, ',');
     if (values.size() != 1 && values.size() != dim)
       throw InputError(entry + ": give one length for every axis or " +

@@ -371,7 +371,7 @@ namespace hfpd
         };
         try
           {
-            const auto scope = section(problem.timer(), "solid: CG");
+            const auto scope = section(problem.timer(), "solid: linear solve");
             if (matrix_free)
               linear_solve(*tangent);
             else

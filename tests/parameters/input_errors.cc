@@ -125,7 +125,9 @@ main(int argc, char **argv)
     "  set Type = fixed\n end\nend\n"
     "subsection Peridynamics\n set PD zone = 0.2, 0.2 : 0.8, 0.8\n"
     "end\n";
-  try_input(log, "PD zone in a consolidation scene (valid)", consolidation_zone);
+  try_input(log,
+            "PD zone in a consolidation scene (valid)",
+            consolidation_zone);
   try_input(log,
             "PD zone with the PD dilatation's pore force",
             consolidation_zone + "subsection Solid\n"

@@ -37,9 +37,9 @@ namespace hfpd
     /// one per axis (0: it does not grow); Scene<dim> parses it. It grows
     /// around the nodes with damage or a bond stretched beyond 'PD zone
     /// growth stretch' s_c, by 'PD zone growth radius' horizons.
-    std::string zone_growth_margin = "0";
-    double zone_growth_radius  = 3;
-    double zone_growth_stretch = 0.5;
+    std::string zone_growth_margin  = "0";
+    double      zone_growth_radius  = 3;
+    double      zone_growth_stretch = 0.5;
 
     void
     add_parameters(ParameterHandler &prm);
