@@ -444,7 +444,7 @@ namespace hfpd
           }
         if (!(m >= 0) || !std::isfinite(m))
           throw InputError(entry + ": " + v +
-                           " is negative; a margin is a length >= 0.");
+                           " is not a length; a margin is finite and >= 0.");
         zone_growth_margin[d] = m;
       }
     zone_growth_margin_text = text;
