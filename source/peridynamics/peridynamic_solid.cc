@@ -374,9 +374,10 @@ namespace hfpd
     // round-off, which would pick either: within 1e-9 of each other the
     // bond whose ends come first (x, then y, then z) wins, on any
     // partition.
-    const auto better = [](const BondStretch &a, const BondStretch &b) {
+    constexpr double tie_tolerance = 1e-9;
+    const auto       better = [](const BondStretch &a, const BondStretch &b) {
       const double tie =
-        1e-9 * std::max(std::abs(a.stretch), std::abs(b.stretch));
+        tie_tolerance * std::max(std::abs(a.stretch), std::abs(b.stretch));
       if (std::abs(a.stretch - b.stretch) > tie)
         return a.stretch > b.stretch;
       for (unsigned int d = 0; d < 2 * dim; ++d)
@@ -394,7 +395,7 @@ namespace hfpd
         if (!bonds.broken[k] && breakable(i, k))
           {
             const double s = bond_stretch(i, k, u);
-            if (s < largest.stretch - 1e-9 * std::abs(largest.stretch))
+            if (s < largest.stretch - tie_tolerance * std::abs(largest.stretch))
               continue; // no candidate: skip building its ends
             // The end with the smaller global index first, as from
             // either end and on any partition.

@@ -54,15 +54,6 @@ namespace hfpd
             "zone'.");
       }
 
-      /// MonolithicCoupledStep takes the finite element rows' tangent and
-      /// pore force blocks from OsbForceState, and condenses the hanging
-      /// vertices of a graded mesh.
-      bool
-      accepts_hybrid_solid() const override
-      {
-        return true;
-      }
-
       void
       setup(SceneFields<dim> &f) override
       {

@@ -26,14 +26,6 @@ namespace hfpd
         return false;
       }
 
-      /// The PD zone only says where the crack's PD nodes are (and, on a
-      /// graded mesh, where the cells are fine).
-      bool
-      accepts_hybrid_solid() const override
-      {
-        return true;
-      }
-
       void
       setup(SceneFields<dim> &f) override
       {

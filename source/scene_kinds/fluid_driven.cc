@@ -53,15 +53,6 @@ namespace hfpd
         return true;
       }
 
-      /// The fixed-stress and staggered schemes solve the solid through
-      /// QuasiStaticSolver, the monolithic step takes the finite element
-      /// rows' tangent and pore force blocks from OsbForceState.
-      bool
-      accepts_hybrid_solid() const override
-      {
-        return true;
-      }
-
       /// The crack mouth: the two points half a cell either side of the
       /// crack the injection point lies on (the first initial crack; a
       /// horizontal crack if there is none).

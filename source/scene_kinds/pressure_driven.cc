@@ -52,12 +52,6 @@ namespace hfpd
         return !prm.pressure_driven.two_way;
       }
 
-      bool
-      accepts_hybrid_solid() const override
-      {
-        return true;
-      }
-
       void
       setup(SceneFields<dim> &f) override
       {

@@ -62,12 +62,6 @@ namespace hfpd
         "': the finite element vertices carry no families whose dilatation "
         "it would take; use 'finite element' (Q p on every row, PD and "
         "finite element alike) or 'peridynamic'.");
-    if (scene.is_hybrid() && !accepts_hybrid_solid())
-      throw InputError(
-        "entry 'Peridynamics/PD zone' = '" + prm.peridynamics.pd_zone +
-        "': scene kind '" + prm.scene.kind +
-        "' cannot take a hybrid solid; leave the entry empty for PD "
-        "everywhere.");
     if (scene.grows_zone() && !needs_solid())
       {
         std::ostringstream s;
@@ -77,13 +71,6 @@ namespace hfpd
              "zone; set the margin to 0.";
         throw InputError(s.str());
       }
-    if (scene.is_graded() && !accepts_graded_mesh())
-      throw InputError(
-        "entry 'Geometry/Far-field coarsening levels' = " +
-        std::to_string(scene.coarsening_levels) + ": scene kind '" +
-        prm.scene.kind +
-        "' does not run on a graded mesh yet; set it to 0 for a uniform "
-        "mesh.");
     if (scene.is_graded())
       for (unsigned int s = 0; s < 2 * dim; ++s)
         if (scene.solid_sides[s].type == SolidBoundaryType::traction)

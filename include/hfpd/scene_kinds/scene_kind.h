@@ -31,9 +31,9 @@ namespace hfpd
 
     /// What the kind needs of the scene beyond Scene's own checks; throws
     /// InputError (before anything is written). First the checks that
-    /// follow from needs_solid(), accepts_fe_pore_force(),
-    /// accepts_force_plate() and accepts_hybrid_solid(), then the kind's
-    /// own check_scene().
+    /// follow from needs_solid(), accepts_fe_pore_force() and
+    /// accepts_force_plate(), then the kind's own check_scene(). Every
+    /// kind takes a hybrid solid and a graded mesh.
     void
     check(const Scene<dim> &scene, const Parameters &prm) const;
 
@@ -54,27 +54,6 @@ namespace hfpd
     accepts_force_plate() const
     {
       return false;
-    }
-
-    /// Whether the kind's solid may be hybrid ('Peridynamics/PD zone'):
-    /// its forces, tangents and pore force blocks all come from
-    /// OsbForceState, which hands the finite element vertices' rows over
-    /// (the consolidation kind's finite element and dilatation pore forces
-    /// and its checks are not made for them yet).
-    virtual bool
-    accepts_hybrid_solid() const
-    {
-      return false;
-    }
-
-    /// Whether the kind runs on a graded mesh ('Geometry/Far-field
-    /// coarsening levels' > 0, which needs a PD zone): its flow, solid and
-    /// Biot coupling rows take the hanging-node constraints wherever it
-    /// takes a hybrid solid, but for the monolithic u-p step.
-    virtual bool
-    accepts_graded_mesh() const
-    {
-      return accepts_hybrid_solid();
     }
 
     /// Whether the scene solves a quasi-static solid (PD nodes everywhere,
