@@ -17,6 +17,8 @@
 
 #include <hfpd/coupling/crack_aperture.h>
 #include <hfpd/hydraulic_fracture_problem.h>
+#include <hfpd/memory_estimate.h>
+#include <hfpd/start_warnings.h>
 #include <hfpd/time_grid.h>
 
 #include <iomanip>
@@ -56,7 +58,9 @@ namespace hfpd
     , flow(scene, prm, tria)
     , coupling(prm)
   {
+    TimeGrid::check(prm);
     kind->check(scene, prm);
+    check_memory(scene, scene.has_cracks() || kind->needs_solid(), comm);
     if (prm.verification.exact_solution != "none")
       check = ExactSolutionCheck<dim>::registry().create(
         prm.verification.exact_solution, scene, prm);
@@ -203,6 +207,10 @@ namespace hfpd
       columns.insert(columns.end(), {"pd_nodes", "pd_nodes_switched"});
     output->open(prm_handler, columns, check != nullptr);
     print_banner();
+    // Printed in quiet runs too: the tests show what a scene warns of.
+    for (const auto &w :
+         start_warnings(scene, prm, kind->needs_solid(), coupling.reservoir()))
+      pcout << "hfpd: warning: " << w << std::endl;
 
     TimeGrid time(prm, check ? check->stop_times() : std::vector<double>());
     // Names the step by the time it reaches, as the statistics do.

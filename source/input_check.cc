@@ -3,6 +3,7 @@
 
 #include <boost/property_tree/json_parser.hpp>
 #include <boost/property_tree/ptree.hpp>
+#include <map>
 #include <sstream>
 #include <vector>
 
@@ -56,7 +57,7 @@ namespace hfpd
     return trim(s.str());
   }
 
-  void
+  unsigned int
   check_names(ParameterHandler  &prm,
               const std::string &text,
               const std::string &name,
@@ -86,9 +87,13 @@ namespace hfpd
       return nullptr;
     };
 
-    std::istringstream in(text);
-    std::string        line, joined;
-    unsigned int       number = 0, start = 0;
+    // Where each entry was set: ParameterHandler keeps the last of two
+    // settings without a word, so a scene edited in two places would run
+    // with whichever comes later.
+    std::map<std::string, unsigned int> set_at;
+    std::istringstream                  in(text);
+    std::string                         line, joined;
+    unsigned int                        number = 0, start = 0;
     while (std::getline(in, line))
       {
         ++number;
@@ -129,7 +134,19 @@ namespace hfpd
               throw InputError(
                 at + "there is no entry '" + entry + "' in " + where() +
                 "; allowed: " + names_in(*stack.back(), true) + ".");
+            std::string full;
+            for (const auto &p : path)
+              full += p + "/";
+            full += entry;
+            const auto [first, is_new] = set_at.emplace(full, start);
+            if (!is_new)
+              throw InputError(at + "entry '" + full +
+                               "' is set a second time (first on line " +
+                               std::to_string(first->second) +
+                               "); only the last setting would count. "
+                               "Keep one of them.");
           }
       }
+    return set_at.size();
   }
 } // namespace hfpd

@@ -125,7 +125,13 @@ main(int argc, char **argv)
     }
   catch (const std::exception &e)
     {
-      std::cerr << "hfpd: unexpected error: " << e.what() << std::endl;
+      // Thrown on some ranks only, it would leave the others waiting in
+      // their next collective call for ever: stop them all.
+      std::cerr << "hfpd: unexpected error on rank "
+                << Utilities::MPI::this_mpi_process(comm) << ": " << e.what()
+                << std::endl;
+      if (Utilities::MPI::n_mpi_processes(comm) > 1)
+        MPI_Abort(comm, 4);
       return 4;
     }
   return 0;

@@ -8,6 +8,7 @@
 
 #include <boost/property_tree/json_parser.hpp>
 #include <boost/property_tree/ptree.hpp>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -90,12 +91,22 @@ namespace hfpd
                    const std::vector<std::string> &overrides)
   {
     add_parameters(prm);
+    if (std::filesystem::is_directory(filename))
+      throw InputError("'" + filename +
+                       "' is a directory; give hfpd a parameter file "
+                       "(SCENE.prm).");
     std::ifstream file(filename);
     if (!file)
       throw InputError("cannot open the parameter file '" + filename + "'.");
     std::stringstream text;
     text << file.rdbuf();
-    check_names(prm, text.str(), filename);
+    // An empty file (or a file of comments) would run the default scene
+    // and write its results as if the user had asked for it.
+    if (check_names(prm, text.str(), filename) == 0)
+      throw InputError("the parameter file '" + filename +
+                       "' sets no entry; hfpd does not run its default scene "
+                       "on an empty file. Start from a scene in prm/ or from "
+                       "'hfpd --print-parameters'.");
     try
       {
         prm.parse_input(filename,

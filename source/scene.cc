@@ -67,6 +67,56 @@ namespace hfpd
         }
       return f;
     }
+
+    // The box's corners and centre: where a function of x is sampled.
+    template <int dim>
+    std::vector<Point<dim>>
+    corners_and_centre(const Point<dim> &low, const Point<dim> &high)
+    {
+      std::vector<Point<dim>> points = {0.5 * (low + high)};
+      for (unsigned int c = 0; c < (1u << dim); ++c)
+        {
+          Point<dim> p;
+          for (unsigned int d = 0; d < dim; ++d)
+            p[d] = (c & (1u << d)) ? high[d] : low[d];
+          points.push_back(p);
+        }
+      return points;
+    }
+
+    // A value that is NaN or inf ('sqrt(-1)', '1/(t-t)') would reach the
+    // solvers and be reported there as a breakdown that names no entry.
+    // @p times: the times to sample at for a function of x and t; a
+    // function of t alone (dim = 1) is sampled at the points.
+    template <int dim>
+    void
+    require_finite(FunctionParser<dim>           &f,
+                   const std::string             &expression,
+                   const std::string             &entry,
+                   const std::vector<Point<dim>> &points,
+                   const std::vector<double>     &times)
+    {
+      for (const double t : times)
+        {
+          f.set_time(t);
+          for (const auto &p : points)
+            for (unsigned int c = 0; c < f.n_components; ++c)
+              {
+                const double v = f.value(p, c);
+                if (std::isfinite(v))
+                  continue;
+                std::ostringstream where;
+                where << (dim == 1 ? "t = " : "x = (") << p
+                      << (dim == 1 ? "" : ")");
+                if (dim > 1)
+                  where << ", t = " << t;
+                throw InputError("entry '" + entry + "': '" + expression +
+                                 "' is " + to_string(v) + " at " + where.str() +
+                                 "; a value must be finite wherever and "
+                                 "whenever the run uses it.");
+              }
+        }
+    }
   } // namespace
 
   template <int dim>
@@ -298,6 +348,50 @@ namespace hfpd
         source.rate = make_function<1>(rates[i], "Injection/Rates", "t", false);
         sources.push_back(source);
       }
+
+    // Every function finite over the box, at the start, the middle and
+    // the end of the run.
+    const double              end   = prm.time.end_time;
+    const std::vector<double> times = {0., 0.5 * end, end};
+    const auto corners = corners_and_centre(lower_left, upper_right);
+    const std::vector<Point<1>> t_points = {Point<1>(0.),
+                                            Point<1>(0.5 * end),
+                                            Point<1>(end)};
+    for (unsigned int s = 0; s < 2 * dim; ++s)
+      {
+        const std::string side = FlowBoundaryParameters::side_names[s];
+        require_finite(*flow_sides[s].value,
+                       prm.flow_boundary.sides[s].expression,
+                       "Flow boundary conditions/" + side + "/Value",
+                       corners,
+                       times);
+        const std::string entry =
+          "Solid boundary conditions/" + side + "/Value";
+        const auto &expression = prm.solid_boundary.sides[s].expression;
+        if (solid_sides[s].value)
+          require_finite(
+            *solid_sides[s].value, expression, entry, corners, times);
+        for (const auto &component : solid_sides[s].component_value)
+          if (component)
+            require_finite(*component, expression, entry, corners, times);
+        if (solid_sides[s].plate_value)
+          require_finite(
+            *solid_sides[s].plate_value, expression, entry, t_points, {0.});
+      }
+    require_finite(*crack_pressure,
+                   prm.pressure_driven.crack_pressure,
+                   "Pressure driven/Crack pressure",
+                   t_points,
+                   {0.});
+    if (remote_stress)
+      require_finite(*remote_stress,
+                     prm.verification.remote_stress,
+                     "Verification/Remote stress",
+                     t_points,
+                     {0.});
+    for (unsigned int i = 0; i < sources.size(); ++i)
+      require_finite(
+        *sources[i].rate, rates[i], "Injection/Rates", t_points, {0.});
 
     for (const auto &text : split(prm.output.probe_points, ';'))
       {

@@ -1,7 +1,9 @@
+#include <hfpd/errors.h>
 #include <hfpd/time_grid.h>
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 
 namespace hfpd
 {
@@ -19,6 +21,31 @@ namespace hfpd
     if (refined_time_step > 0 && refine_after > 0 && refine_after < end_time)
       stops.push_back(refine_after);
     std::sort(stops.begin(), stops.end());
+  }
+
+  void
+  TimeGrid::check(const Parameters &prm)
+  {
+    const auto &t       = prm.time;
+    const bool  refined = t.refined_time_step > 0 && t.refine_after > 0 &&
+                         t.refine_after < t.end_time;
+    const double before = refined ? t.refine_after : t.end_time;
+    const double steps =
+      before / t.time_step +
+      (refined ? (t.end_time - t.refine_after) / t.refined_time_step : 0.);
+    if (steps <= max_steps)
+      return;
+    std::ostringstream s;
+    s << "entries 'Time/End time' = " << t.end_time
+      << " and 'Time/Time step' = " << t.time_step;
+    if (refined)
+      s << ", 'Refine after' = " << t.refine_after
+        << " and 'Refined time step' = " << t.refined_time_step;
+    s << " need " << steps << " steps; at most " << max_steps
+      << " are allowed (a step this small also stops advancing the time, "
+         "which is held to 1e-9 of itself). Give a larger step or an "
+         "earlier end.";
+    throw InputError(s.str());
   }
 
   double

@@ -20,10 +20,12 @@ namespace hfpd
 
   /// Throw InputError at the first line of @p text (read from @p name) that
   /// enters a subsection or sets an entry that @p prm does not declare,
-  /// naming the line, the subsection and the names allowed there. Without
+  /// naming the line, the subsection and the names allowed there, or that
+  /// sets an entry a second time. Returns how many entries @p text sets.
+  /// Without
   /// @p with_line_numbers the message names only @p name: a text made from
   /// a command-line override has lines the user never wrote.
-  void
+  unsigned int
   check_names(dealii::ParameterHandler &prm,
               const std::string        &text,
               const std::string        &name,

@@ -19,6 +19,15 @@ namespace hfpd
     /// times', on @p check_times and on 'Time/Refine after'.
     TimeGrid(const Parameters &prm, const std::vector<double> &check_times);
 
+    /// At most this many steps: a step so small that the run would never
+    /// end (or never advance t) is refused before anything is written.
+    static constexpr double max_steps = 1e7;
+
+    /// Throws InputError, naming the entries, if the steps of @p prm need
+    /// more than max_steps steps to reach 'Time/End time'.
+    static void
+    check(const Parameters &prm);
+
     double
     current() const
     {

@@ -1,6 +1,8 @@
+#include <deal.II/base/mpi.h>
 #include <deal.II/numerics/data_out.h>
 #include <deal.II/particles/data_out.h>
 
+#include <hfpd/errors.h>
 #include <hfpd/output/run_output.h>
 
 #include <algorithm>
@@ -39,13 +41,30 @@ namespace hfpd
   {
     kind_columns    = columns;
     const bool root = Utilities::MPI::this_mpi_process(fields.comm) == 0;
+    // Rank 0 creates the folder; every rank learns whether it could, so
+    // that all stop together instead of waiting for rank 0 in the next
+    // collective call.
+    std::string failure;
     if (root)
       {
-        std::filesystem::create_directories(output_dir);
-        std::ofstream used(output_dir + "/used_parameters.prm");
-        prm_handler.print_parameters(used, ParameterHandler::PRM);
+        std::error_code error;
+        if (output_dir.empty())
+          failure = "it is empty";
+        else if (std::filesystem::create_directories(output_dir, error); error)
+          failure = "it cannot be created: " + error.message();
+        else
+          {
+            std::ofstream used(output_dir + "/used_parameters.prm");
+            prm_handler.print_parameters(used, ParameterHandler::PRM);
+            if (!used)
+              failure = "used_parameters.prm cannot be written in it";
+          }
       }
-    MPI_Barrier(fields.comm);
+    failure = Utilities::MPI::broadcast(fields.comm, failure, 0);
+    if (!failure.empty())
+      throw InputError("entry 'Scene/Output directory' = '" + output_dir +
+                       "': " + failure +
+                       "; give a folder this user can write.");
 
     std::string header = "step,time,dt,linear_iterations,p_min,p_max,"
                          "injected_volume,boundary_inflow_volume,"

@@ -13,6 +13,64 @@ namespace hfpd
     return kinds;
   }
 
+  namespace
+  {
+    std::string
+    to_text(const double x)
+    {
+      std::ostringstream s;
+      s << x;
+      return s.str();
+    }
+
+    // What makes a quasi-static PD solid meaningless rather than
+    // inaccurate.
+    template <int dim>
+    void
+    check_solid_material(const Scene<dim> &scene, const Parameters &prm)
+    {
+      const double nu = prm.material.poissons_ratio;
+      if (nu > 0.49)
+        throw InputError(
+          "entry 'Material/Poisson's ratio nu' = " + to_text(nu) +
+          ": above 0.49 the PD skeleton is no model of the rock. Its "
+          "stiffness lost at the surfaces grows with K/G: on Ex. 1 "
+          "(prm/consolidation_1d.prm) the final settlement is 25 % off at "
+          "0.49, 53 % at 0.499 and 205 % at 0.4999 (doc/stability.md). "
+          "Give nu <= 0.49.");
+      if (prm.material.fracture_energy == 0 && prm.solid.critical_stretch == 0)
+        throw InputError(
+          "entry 'Material/Fracture energy Gc' = 0, with 'Solid/Critical "
+          "stretch s_c' = 0 (from Gc): s_c would be 0 and every bond would "
+          "break under the first load. Give Gc > 0 (1e-2 J/m^2 already "
+          "breaks nearly everything at once) or s_c > 0.");
+      // A layer from each constrained side: together they must leave some
+      // nodes free, or the scene has no body left to deform.
+      const double layer = scene.solid_layer_thickness;
+      if (layer > 0)
+        for (unsigned int d = 0; d < dim; ++d)
+          {
+            double covered = 0;
+            for (const unsigned int s : {2 * d, 2 * d + 1})
+              if (scene.solid_sides[s].type != SolidBoundaryType::free &&
+                  scene.solid_sides[s].type != SolidBoundaryType::traction)
+                covered += layer;
+            const double length = scene.upper_right[d] - scene.lower_left[d];
+            if (covered >= length - 1e-8 * scene.dx)
+              throw InputError(
+                "entry 'Solid boundary conditions/Layer thickness' = " +
+                to_text(layer) +
+                ": the layers of the constrained sides "
+                "cover the whole box along " +
+                std::string(1, "xyz"[d]) + " (" + to_text(length) +
+                " m), so every node would be prescribed. A layer of "
+                "2 delta = " +
+                to_text(2 * scene.horizon) +
+                " m is what removes the PD surface effect.");
+          }
+    }
+  } // namespace
+
   template <int dim>
   void
   SceneKind<dim>::check(const Scene<dim> &scene, const Parameters &prm) const
@@ -24,6 +82,8 @@ namespace hfpd
         "is 'fixed', 'roller' or 'displacement', a 'components' side with a "
         "prescribed component or a 'rigid plate' with a prescribed "
         "displacement (otherwise its rigid-body motion is undetermined).");
+    if (needs_solid())
+      check_solid_material(scene, prm);
     if (prm.solid.pore_pressure_force != PorePressureForce::peridynamic &&
         !accepts_fe_pore_force())
       throw InputError(

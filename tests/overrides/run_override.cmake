@@ -2,13 +2,16 @@
 # check the result (cmake -P; the variables come from CMakeLists.txt here).
 # NAME.args: lines 'scene PATH' (relative to the source tree), 'set
 # OVERRIDE' (one per --set, in order), 'exit CODE' and optionally 'ranks N'
-# (run by mpirun); '#' starts a comment.
+# (run by mpirun) and 'filter REGEX' (what matches is replaced by
+# <filtered> before the comparison: a number that belongs to the machine,
+# not to the scene); '#' starts a comment.
 cmake_policy(SET CMP0057 NEW) # if(IN_LIST)
 file(STRINGS ${ARGUMENTS} _lines)
 set(_command ${HFPD})
 set(_overridden_paths)
 set(_expected_exit 0)
 set(_ranks 1)
+set(_filters)
 foreach(_line ${_lines})
   if(_line MATCHES "^scene (.*)$")
     list(INSERT _command 1 ${SOURCE_DIR}/${CMAKE_MATCH_1})
@@ -23,6 +26,8 @@ foreach(_line ${_lines})
     set(_expected_exit ${CMAKE_MATCH_1})
   elseif(_line MATCHES "^ranks ([0-9]+)$")
     set(_ranks ${CMAKE_MATCH_1})
+  elseif(_line MATCHES "^filter (.*)$")
+    list(APPEND _filters "${CMAKE_MATCH_1}")
   endif()
 endforeach()
 if(_ranks GREATER 1)
@@ -75,11 +80,21 @@ if(_expected_exit EQUAL 0)
   endforeach()
   string(APPEND _output "${_found}")
 else()
-  # The message, and that the run stopped before writing anything.
+  # hfpd's message (not what mpirun adds around it), and that the run
+  # stopped before writing anything.
+  string(REPLACE ";" "<semicolon>" _messages "${_stderr}")
+  string(REGEX MATCHALL "hfpd:[^\n]*\n" _messages "${_messages}")
+  string(REPLACE ";" "" _messages "${_messages}")
+  string(REPLACE "<semicolon>" ";" _messages "${_messages}")
   file(GLOB_RECURSE _written LIST_DIRECTORIES true ${WORK}/*)
   list(LENGTH _written _count)
-  set(_output "${_stderr}files written: ${_count}\n")
+  set(_output "${_messages}files written: ${_count}\n")
 endif()
+# The messages name files by their path in the source tree.
+string(REPLACE "${SOURCE_DIR}/" "" _output "${_output}")
+foreach(_filter ${_filters})
+  string(REGEX REPLACE "${_filter}" "<filtered>" _output "${_output}")
+endforeach()
 file(WRITE ${WORK}/output "${_output}")
 
 include(${CMAKE_CURRENT_LIST_DIR}/../compare_output.cmake)

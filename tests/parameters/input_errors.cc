@@ -156,15 +156,21 @@ main(int argc, char **argv)
               "subsection Peridynamics\n set PD zone = 0.3, 0.4 : 0.7, 0.6"
               "\nend\nsubsection Geometry\n"
               " set Far-field coarsening levels = 3\nend\n");
+  // An entry may be set once per file: the fluid-driven scene is the
+  // graded one with its kind replaced.
+  std::string graded_fluid_driven = graded;
+  graded_fluid_driven.replace(graded_fluid_driven.find("pressure driven"),
+                              std::string("pressure driven").size(),
+                              "fluid driven");
   try_input(log,
             "graded mesh in a monolithic fluid-driven scene (valid)",
-            graded + "subsection Scene\n set Kind = fluid driven\nend\n"
-                     "subsection Injection\n set Points = 0.5, 0.5\n"
-                     " set Rates = 1e-4\nend\n"
-                     "subsection Solid\n"
-                     " set Broken bond pressure = more damaged end\nend\n"
-                     "subsection Fluid driven\n"
-                     " set Coupling scheme = monolithic\nend\n");
+            graded_fluid_driven +
+              "subsection Injection\n set Points = 0.5, 0.5\n"
+              " set Rates = 1e-4\nend\n"
+              "subsection Solid\n"
+              " set Broken bond pressure = more damaged end\nend\n"
+              "subsection Fluid driven\n"
+              " set Coupling scheme = monolithic\nend\n");
   try_input(log,
             "graded mesh with a traction side",
             graded + "subsection Solid boundary conditions\n"
