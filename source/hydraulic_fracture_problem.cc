@@ -209,7 +209,7 @@ namespace hfpd
     print_banner();
     // Printed in quiet runs too: the tests show what a scene warns of.
     for (const auto &w :
-         start_warnings(scene, prm, kind->needs_solid(), coupling.reservoir()))
+         start_warnings(scene, prm, kind->needs_solid(), coupling))
       pcout << "hfpd: warning: " << w << std::endl;
 
     TimeGrid time(prm, check ? check->stop_times() : std::vector<double>());

@@ -27,11 +27,12 @@ namespace hfpd
 
   template <int dim>
   std::vector<std::string>
-  start_warnings(const Scene<dim>     &scene,
-                 const Parameters     &prm,
-                 const bool            solves_solid,
-                 const ZoneProperties &reservoir)
+  start_warnings(const Scene<dim>                      &scene,
+                 const Parameters                      &prm,
+                 const bool                             solves_solid,
+                 const DamagePermeabilityCoupling<dim> &coupling)
   {
+    const ZoneProperties    &reservoir = coupling.reservoir();
     std::vector<std::string> warnings;
     const auto              &m        = prm.material;
     const double             infinity = std::numeric_limits<double>::infinity();
@@ -59,25 +60,53 @@ namespace hfpd
           }
       }
 
-    if (prm.time.theta < 0.75 && reservoir.permeability > 0)
+    // The element diffusion times dx^2 S mu/k: of the rock, and of a crack
+    // element when its aperture is given (its k is known before the run).
+    const double h = scene.dx;
+    const double t_rock =
+      reservoir.permeability > 0 ?
+        h * h * reservoir.storage * m.fluid_viscosity / reservoir.permeability :
+        infinity;
+    double      t_e   = t_rock;
+    std::string which = "the rock's";
+    if (scene.has_cracks() && coupling.given_aperture() > 0)
       {
-        const double t_e = scene.dx * scene.dx * reservoir.storage *
-                           m.fluid_viscosity / reservoir.permeability;
-        const double dt = prm.time.time_step;
-        if (dt > t_e)
+        const double a       = coupling.given_aperture();
+        const double t_crack = h * h * coupling.fracture_storage(a, h) *
+                               m.fluid_viscosity /
+                               coupling.fracture_permeability(a, h);
+        if (t_crack < t_e)
           {
-            std::ostringstream s;
-            s << "'Time/Theta' = " << prm.time.theta
-              << " with 'Time step' = " << dt << ", "
-              << (t_e > 0 ? dt / t_e : infinity)
-              << " times the element diffusion time dx^2 S mu/k_r = " << t_e
-              << " s: after a sudden load or a jump of a boundary pressure "
-                 "the pressure oscillates from node to node: the "
-                 "shortest mode is multiplied by about -(1 - theta)/theta "
-                 "per step (-1 for Crank-Nicolson: it does not decay). Use "
-                 "theta = 1, or a step below t_e where the load jumps.";
-            warnings.push_back(s.str());
+            t_e   = t_crack;
+            which = "a crack element's";
           }
+      }
+    const double dt = prm.time.time_step;
+    if (prm.time.theta < 0.75 && dt > t_e)
+      {
+        std::ostringstream s;
+        s << "'Time/Theta' = " << prm.time.theta << " with 'Time step' = " << dt
+          << ", " << (t_e > 0 ? dt / t_e : infinity) << " times " << which
+          << " diffusion time dx^2 S mu/k = " << t_e
+          << " s: after a sudden load or a jump of a pressure the pressure "
+             "oscillates from node to node: the shortest mode is multiplied "
+             "by about -(1 - theta)/theta per step (-1 for Crank-Nicolson: it "
+             "does not decay). Use theta = 1, or a step below t_e where the "
+             "load jumps.";
+        warnings.push_back(s.str());
+      }
+    if (prm.time.storage_matrix == StorageMatrix::consistent && dt < t_rock / 6)
+      {
+        std::ostringstream s;
+        s << "'Time/Storage matrix' = consistent with 'Time step' = " << dt
+          << ", below a sixth of the rock's diffusion time dx^2 S mu/k_r = "
+          << t_rock
+          << " s: next to a sudden load (a crack's or a side's pressure) the "
+             "pressure undershoots (on Ex. 2 to -47 % of the crack's "
+             "pressure, theta = 1), which the consistent storage cannot "
+             "prevent at short steps. 'lumped' keeps p within its boundary "
+             "and initial values.";
+        warnings.push_back(s.str());
       }
 
     const double ratio = prm.peridynamics.horizon_ratio;
@@ -109,10 +138,10 @@ namespace hfpd
   start_warnings<2>(const Scene<2> &,
                     const Parameters &,
                     const bool,
-                    const ZoneProperties &);
+                    const DamagePermeabilityCoupling<2> &);
   template std::vector<std::string>
   start_warnings<3>(const Scene<3> &,
                     const Parameters &,
                     const bool,
-                    const ZoneProperties &);
+                    const DamagePermeabilityCoupling<3> &);
 } // namespace hfpd

@@ -14,7 +14,7 @@ function(hfpd_lock_test_variants)
     set_tests_properties(${_test} PROPERTIES RESOURCE_LOCK "hfpd_${_base}")
   endforeach()
 endfunction()
-foreach(_category pd coupling coupled flow parameters scenes examples overrides scripts)
+foreach(_category pd coupling coupled flow parameters scenes examples overrides scripts extremes)
   add_subdirectory(${_category})
 endforeach()
 

@@ -14,20 +14,25 @@
 namespace hfpd
 {
   /// The start warnings of a scene: @p solves_solid, whether its kind
-  /// solves a quasi-static solid; @p reservoir, the rock's flow properties.
+  /// solves a quasi-static solid; @p coupling, the rock's and a given
+  /// crack's flow properties.
   ///  - the paper's staggered scheme with a coupling strength
   ///    alpha^2/(S K_dr) above 1 (it amplifies a pressure error each step);
-  ///  - theta = 0.5 with a step above the element diffusion time
-  ///    dx^2 S mu/k_r (Crank-Nicolson rings after a sudden load);
+  ///  - theta < 0.75 with a step above an element diffusion time
+  ///    dx^2 S mu/k, of the rock or of a crack of given aperture
+  ///    (Crank-Nicolson rings after a sudden load);
+  ///  - the consistent storage matrix with a step below a sixth of the
+  ///    rock's element diffusion time (the pressure undershoots next to a
+  ///    sudden load);
   ///  - a horizon ratio m below 2 (families of a few nodes);
   ///  - a Poisson's ratio above 0.45 (the PD skeleton's volumetric
   ///    stiffness falls off at the surfaces ever more as K/G grows).
   template <int dim>
   std::vector<std::string>
-  start_warnings(const Scene<dim>     &scene,
-                 const Parameters     &prm,
-                 const bool            solves_solid,
-                 const ZoneProperties &reservoir);
+  start_warnings(const Scene<dim>                      &scene,
+                 const Parameters                      &prm,
+                 const bool                             solves_solid,
+                 const DamagePermeabilityCoupling<dim> &coupling);
 } // namespace hfpd
 
 #endif

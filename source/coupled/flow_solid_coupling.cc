@@ -8,6 +8,35 @@
 
 namespace hfpd
 {
+  namespace
+  {
+    // The vertex of the largest |d_i| over all ranks (d: a vector of the
+    // owned pressure DoFs): where a stalled iteration is.
+    template <int dim>
+    Point<dim>
+    largest_entry_at(const DoFHandler<dim>               &dofs,
+                     const TrilinosWrappers::MPI::Vector &d,
+                     const MPI_Comm                       comm)
+    {
+      double     largest = -1;
+      Point<dim> where;
+      for (const auto &cell : dofs.active_cell_iterators())
+        if (cell->is_locally_owned())
+          for (const unsigned int v : cell->vertex_indices())
+            {
+              const auto i = cell->vertex_dof_index(v, 0);
+              if (dofs.locally_owned_dofs().is_element(i) &&
+                  std::abs(d[i]) > largest)
+                {
+                  largest = std::abs(d[i]);
+                  where   = cell->vertex(v);
+                }
+            }
+      const auto owner = Utilities::MPI::min_max_avg(largest, comm).max_index;
+      return Utilities::MPI::broadcast(comm, where, owner);
+    }
+  } // namespace
+
   template <int dim>
   FlowSolidCoupling<dim>::FlowSolidCoupling(DarcyFlow<dim>         &flow,
                                             QuasiStaticSolver<dim> &solid,
@@ -232,13 +261,18 @@ namespace hfpd
             std::ostringstream s;
             s << "the fixed-stress iteration did not converge at t = "
               << time + dt << " s: after " << k + 1 - round_start
-              << " iterations max |p^{k+1} - p^k| = " << change << " Pa, "
-              << report.pressure_change << " of the step's change (tolerance "
+              << " iterations max |p^{k+1} - p^k| = " << change
+              << " Pa at x = (" << largest_entry_at(flow.dof_handler(), r, comm)
+              << "), " << report.pressure_change
+              << " of the step's change (tolerance "
               << prm.fluid_driven.tolerance << "; limit " << limit
               << " Pa), solid |r|/|load| = " << report.solid.residual
               << " (tolerance " << prm.solid.residual_tolerance
-              << "); raise 'Fluid driven/Maximum coupling iterations' "
-                 "or shorten 'Time/Time step'";
+              << "). Where the iteration stalls (a tight or soft rock, very "
+                 "short steps) 'Fluid driven/Coupling scheme = monolithic' "
+                 "converges (with 'Solid/Broken bond pressure = more "
+                 "damaged end'); otherwise raise 'Fluid driven/Maximum "
+                 "coupling iterations' or shorten 'Time/Time step'";
             throw NumericalError(s.str());
           }
       }

@@ -1,0 +1,30 @@
+# The extremes matrix (doc/stability.md): one input at a time pushed to its
+# edge on the small scenes of Ex. 1, 2, 3 and 5. Each NAME.case names the
+# scene, the overrides, what must happen (run, stop or refuse) and what must
+# hold (bounds on the results); run_extreme.py runs it, checks that no CSV
+# holds NaN or inf, prints the summary and compares it with NAME.output. A
+# new case needs no CMake edit.
+find_program(HFPD_PYTHON3_EXTREMES NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+find_program(HFPD_NUMDIFF_EXTREMES numdiff)
+if(NOT HFPD_PYTHON3_EXTREMES OR NOT HFPD_NUMDIFF_EXTREMES)
+  message(WARNING "python3 or numdiff not found: the extremes tests are skipped")
+  return()
+endif()
+file(GLOB _cases CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.case)
+foreach(_case ${_cases})
+  get_filename_component(_name ${_case} NAME_WE)
+  add_test(NAME extremes/${_name}
+    COMMAND ${HFPD_PYTHON3_EXTREMES} ${CMAKE_CURRENT_SOURCE_DIR}/run_extreme.py
+      --hfpd $<TARGET_FILE:hfpd> --case ${_case} --source ${CMAKE_SOURCE_DIR}
+      --work ${CMAKE_CURRENT_BINARY_DIR}/${_name}
+      --reference ${CMAKE_CURRENT_SOURCE_DIR}/${_name}.output
+      --numdiff ${HFPD_NUMDIFF_EXTREMES} --mpiexec ${DEAL_II_MPIEXEC})
+  file(STRINGS ${_case} _ranks REGEX "^ranks [0-9]+$")
+  string(REGEX REPLACE "^ranks " "" _ranks "${_ranks}")
+  if(NOT _ranks)
+    set(_ranks 1)
+  endif()
+  # A case that hangs or loops without progress fails here.
+  set_tests_properties(extremes/${_name} PROPERTIES TIMEOUT 180
+    PROCESSORS ${_ranks})
+endforeach()
