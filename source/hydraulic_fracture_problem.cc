@@ -19,8 +19,10 @@
 #include <hfpd/hydraulic_fracture_problem.h>
 #include <hfpd/memory_estimate.h>
 #include <hfpd/start_warnings.h>
+#include <hfpd/stop_request.h>
 #include <hfpd/time_grid.h>
 
+#include <csignal>
 #include <iomanip>
 #include <sstream>
 #include <sys/resource.h>
@@ -270,6 +272,19 @@ namespace hfpd
             if (!is_quiet())
               kind->print_progress(pcout, step, time.current(), result);
             pcout.get_stream().unsetf(std::ios_base::floatfield);
+          }
+        if ((stop_signal = StopRequest::received(comm)))
+          {
+            // The stopped state is written whatever the output interval,
+            // so that it can be looked at.
+            if (step % prm.output.interval != 0 && !time.is_at_end())
+              output->write_vtu(time.current());
+            pcout << "hfpd: stopped by "
+                  << (stop_signal == SIGINT ? "SIGINT" : "SIGTERM")
+                  << " after step " << step << " (t = " << time.current()
+                  << " s of " << time.end() << " s); the summary is of the "
+                  << "steps taken" << std::endl;
+            break;
           }
       }
 

@@ -12,6 +12,7 @@
 #include <hfpd/hydraulic_fracture_problem.h>
 #include <hfpd/parameters.h>
 #include <hfpd/plugin_registry.h>
+#include <hfpd/stop_request.h>
 
 #include <cstdlib>
 #include <iostream>
@@ -106,10 +107,17 @@ main(int argc, char **argv)
           return 0;
         }
       prm.read(prm_handler, argument, overrides);
-      if (prm.dimension == 2)
-        hfpd::HydraulicFractureProblem<2>(prm, prm_handler, comm).run();
-      else
-        hfpd::HydraulicFractureProblem<3>(prm, prm_handler, comm).run();
+      hfpd::StopRequest::install();
+      const auto run = [&](auto &&problem) {
+        problem.run();
+        return problem.stopped_by();
+      };
+      const int signal =
+        prm.dimension == 2 ?
+          run(hfpd::HydraulicFractureProblem<2>(prm, prm_handler, comm)) :
+          run(hfpd::HydraulicFractureProblem<3>(prm, prm_handler, comm));
+      if (signal)
+        return hfpd::StopRequest::exit_code;
     }
   catch (const hfpd::InputError &e)
     {

@@ -40,9 +40,17 @@ namespace hfpd
                              const ParameterHandler &prm_handler,
                              const MPI_Comm          comm);
 
-    /// Sets up and runs the scene from t = 0 to 'Time/End time'.
+    /// Sets up and runs the scene from t = 0 to 'Time/End time', or to the
+    /// end of the step in which SIGINT or SIGTERM arrived (StopRequest).
     void
     run();
+
+    /// The signal that ended the run early, 0 if it ran to its end.
+    int
+    stopped_by() const
+    {
+      return stop_signal;
+    }
 
   private:
     void
@@ -82,6 +90,7 @@ namespace hfpd
     TrilinosWrappers::MPI::Vector             node_damage;   // ghosted
     TrilinosWrappers::MPI::Vector             node_aperture; // ghosted
     bool                                      properties_changed = true;
+    int                                       stop_signal        = 0;
     std::unique_ptr<SceneFields<dim>>         fields;
     std::unique_ptr<RunOutput<dim>>           output;
   };

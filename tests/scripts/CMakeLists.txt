@@ -14,3 +14,11 @@ add_test(NAME scripts/study_driver
     ${CMAKE_SOURCE_DIR} $<TARGET_FILE:hfpd>
     ${CMAKE_CURRENT_BINARY_DIR}/study_driver)
 set_tests_properties(scripts/study_driver PROPERTIES TIMEOUT 300)
+
+# SIGTERM and SIGINT: a run ends after its current step with exit code 5,
+# its summary and whole CSV rows (1 and 2 ranks).
+add_test(NAME scripts/stop_signal
+  COMMAND ${HFPD_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/stop_signal.py
+    ${CMAKE_SOURCE_DIR} $<TARGET_FILE:hfpd>
+    ${CMAKE_CURRENT_BINARY_DIR}/stop_signal ${DEAL_II_MPIEXEC})
+set_tests_properties(scripts/stop_signal PROPERTIES TIMEOUT 300 PROCESSORS 2)
