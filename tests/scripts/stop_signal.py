@@ -87,6 +87,9 @@ def run(name, ranks, sig):
     if "Fluid-driven run:" not in stdout:
         failures.append(f"{name}: no summary")
     steps = check_csv(name, statistics)
+    if any(f.startswith(name + ":") for f in failures):
+        print(f"{name}: exit code {process.returncode}\nstdout:\n{stdout}\n"
+              f"stderr:\n{stderr}")
     said = stopped[0].split(" (t =")[0] if stopped else "(nothing)"
     print(f"{name}: {said}; statistics.csv whole, {'5 to 39' if 5 <= steps < 40 else steps} steps")
 
