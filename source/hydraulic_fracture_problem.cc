@@ -265,8 +265,10 @@ namespace hfpd
                 << "cascade rounds' = " << prm.solid.max_cascade_rounds
                 << "; bonds beyond s_c remain for the next step" << std::endl;
         record(time, dt, result);
-        if (step % prm.output.interval == 0 || time.is_at_end() ||
-            time.is_sample_time() || kind->must_write(result))
+        const bool written = step % prm.output.interval == 0 ||
+                             time.is_at_end() || time.is_sample_time() ||
+                             kind->must_write(result);
+        if (written)
           {
             output->write_vtu(time.current());
             if (!is_quiet())
@@ -277,7 +279,7 @@ namespace hfpd
           {
             // The stopped state is written whatever the output interval,
             // so that it can be looked at.
-            if (step % prm.output.interval != 0 && !time.is_at_end())
+            if (!written)
               output->write_vtu(time.current());
             pcout << "hfpd: stopped by "
                   << (stop_signal == SIGINT ? "SIGINT" : "SIGTERM")

@@ -14,6 +14,19 @@ function(hfpd_lock_test_variants)
     set_tests_properties(${_test} PROPERTIES RESOURCE_LOCK "hfpd_${_base}")
   endforeach()
 endfunction()
+# A test described by a file of lines (tests/overrides/*.args,
+# tests/extremes/*.case) takes as many processors as its 'ranks N' line
+# says (ctest -j), 1 without one; TIMEOUT as given.
+function(hfpd_set_ranks_and_timeout _test _file _timeout)
+  file(STRINGS ${_file} _ranks REGEX "^ranks [0-9]+$")
+  string(REGEX REPLACE "^ranks " "" _ranks "${_ranks}")
+  if(NOT _ranks)
+    set(_ranks 1)
+  endif()
+  set_tests_properties(${_test} PROPERTIES TIMEOUT ${_timeout}
+    PROCESSORS ${_ranks})
+endfunction()
+
 foreach(_category pd coupling coupled flow parameters scenes examples overrides scripts extremes)
   add_subdirectory(${_category})
 endforeach()

@@ -24,12 +24,5 @@ foreach(_argument_file ${_arguments})
       -DNUMPROC_FLAG=${DEAL_II_MPIEXEC_NUMPROC_FLAG}
       -DWORK=${CMAKE_CURRENT_BINARY_DIR}/${_name}
       -P ${CMAKE_CURRENT_SOURCE_DIR}/run_override.cmake)
-  # Two-rank tests take two processors (ctest -j).
-  file(STRINGS ${_argument_file} _ranks REGEX "^ranks [0-9]+$")
-  string(REGEX REPLACE "^ranks " "" _ranks "${_ranks}")
-  if(NOT _ranks)
-    set(_ranks 1)
-  endif()
-  set_tests_properties(overrides/${_name} PROPERTIES TIMEOUT 120
-    PROCESSORS ${_ranks})
+  hfpd_set_ranks_and_timeout(overrides/${_name} ${_argument_file} 120)
 endforeach()
