@@ -4,11 +4,11 @@
 # into doc/figures/accuracy_cost_EXAMPLE.png (doc/accuracy_cost.md shows
 # them).
 # Finished runs are kept under study-results/ and reused on a re-run.
-# Usage (after scripts/hfpd.sh): bash benchmarks/accuracy_cost.sh ex1|ex2 [JOBS]
+# Usage (after scripts/hfpd.sh): bash benchmarks/accuracy_cost.sh ex1|ex2|ex3 [JOBS]
 set -euo pipefail
 cd "$(dirname "$0")/.."
 source scripts/ensure_matplotlib.sh
-example=${1:?"which study: ex1, ex2"}
+example=${1:?"which study: ex1, ex2, ex3"}
 jobs=${2:-1}
 # study NAME SCENE ARGS...: one study into study-results/NAME, its table
 # and plot into doc/.
@@ -70,8 +70,50 @@ case "$example" in
       --baseline "dx=0.05,dt=1,theta=1,force=finite element" \
       --title "Ex. 1 (consolidation): worst |p - p_exact|/P0, settlement"
     ;;
+  ex3)
+    # Paper Ex. 3 (the sealed notch, Sneddon's opening): the half opening
+    # at 30 MPa in one step from rest (before any bond breaks), against dx
+    # at fixed m = 3, m at fixed dx and the quadrature, on the paper's 1 m
+    # box (the mesh-1 scene's box). The first-break and propagation
+    # pressures need the whole ramp and are in doc/verification.md.
+    ex3=(prm/pressure_driven_mesh1.prm
+      --set "Pressure driven/Crack pressure = 30e6*t"
+      --set "Time/End time = 1" --set "Time/Time step = 1"
+      --set "Time/Refined time step = 0" --set "Time/Refine after = 0"
+      --set "Verification/Check times = 1"
+      --set "Output/Write VTU = false" --set "Output/Screen = quiet")
+    study ex3 "${ex3[@]}" \
+      --knob dx "Geometry/Grid spacing dx" 0.01 0.005 0.0025 \
+      --knob m "Peridynamics/Horizon ratio m" 3 4 6 \
+      --knob quadrature "Peridynamics/Volume correction" "none" \
+        "partial volume" \
+      --measure half_opening --baseline "dx=0.01,m=3,quadrature=none" \
+      --title "Ex. 3 (Sneddon's opening at 30 MPa): max |u - u_S| / max u_S"
+    # The box: Sneddon's plate is infinite. Square boxes of 1.28 and
+    # 2.56 m (which nest 4 coarsening levels at every dx here), all-PD on
+    # a uniform mesh against the PD zone around the notch on a graded mesh
+    # (4 levels, 2 cells per level); the crack half a cell from the node
+    # rows at every dx, as Sneddon's check needs.
+    for box in 1.28 2.56; do
+      half=$(/usr/bin/python3 -c "print($box/2)")
+      for solid in all_pd graded; do
+        extra=()
+        if [ $solid = graded ]; then
+          extra=(--set "Peridynamics/PD zone = -0.1, -0.05 : 0.1, 0.05"
+            --set "Geometry/Far-field coarsening levels = 4")
+        fi
+        study "ex3_box${box}_${solid}" "${ex3[@]}" \
+          --set "Geometry/Lower left corner = -$half, {-$half - dx/2}" \
+          --set "Geometry/Upper right corner = $half, {$half - dx/2}" \
+          "${extra[@]}" \
+          --knob dx "Geometry/Grid spacing dx" 0.01 0.005 0.0025 \
+          --measure half_opening \
+          --title "Ex. 3: the ${box} m box, $solid"
+      done
+    done
+    ;;
   *)
-    echo "unknown study '$example' (ex1, ex2)" >&2
+    echo "unknown study '$example' (ex1, ex2, ex3)" >&2
     exit 1
     ;;
 esac
