@@ -82,13 +82,17 @@ case "$example" in
       --set "Time/Refined time step = 0" --set "Time/Refine after = 0"
       --set "Verification/Check times = 1"
       --set "Output/Write VTU = false" --set "Output/Screen = quiet")
+    # The paper's 1 m box with the crack half a cell from the node rows at
+    # every dx, as Sneddon's check needs.
     study ex3 "${ex3[@]}" \
+      --set "Geometry/Lower left corner = -0.5, {-0.5 - dx/2}" \
+      --set "Geometry/Upper right corner = 0.5, {0.5 - dx/2}" \
       --knob dx "Geometry/Grid spacing dx" 0.01 0.005 0.0025 \
       --knob m "Peridynamics/Horizon ratio m" 3 4 6 \
       --knob quadrature "Peridynamics/Volume correction" "none" \
         "partial volume" \
-      --measure half_opening --baseline "dx=0.01,m=3,quadrature=none" \
-      --title "Ex. 3 (Sneddon's opening at 30 MPa): max |u - u_S| / max u_S"
+      --measure half_opening/sneddon --baseline "dx=0.01,m=3,quadrature=none" \
+      --title "Ex. 3 (Sneddon's opening at 30 MPa): max |u/u_S - 1|, |x| <= 0.8 l_c"
     # The box: Sneddon's plate is infinite. Square boxes of 1.28 and
     # 2.56 m (which nest 4 coarsening levels at every dx here), all-PD on
     # a uniform mesh against the PD zone around the notch on a graded mesh
@@ -107,7 +111,7 @@ case "$example" in
           --set "Geometry/Upper right corner = $half, {$half - dx/2}" \
           "${extra[@]}" \
           --knob dx "Geometry/Grid spacing dx" 0.01 0.005 0.0025 \
-          --measure half_opening \
+          --measure half_opening/sneddon \
           --title "Ex. 3: the ${box} m box, $solid"
       done
     done

@@ -135,30 +135,41 @@ namespace hfpd
                 time,
                 check.first_break_estimate,
                 griffith_pressure(E, nu, prm.material.fracture_energy, l_c)));
-    double best_centre = 1e300;
+    double     best_centre = 1e300;
+    const auto row         = [&](const char  *quantity,
+                         const double x,
+                         const double computed,
+                         const double reference) {
+      csv.row(quantity,
+              dim == 2 ? std::vector<double>{x,
+                                             y_c,
+                                             time,
+                                             computed,
+                                             reference,
+                                             std::abs(computed - reference)} :
+                                 std::vector<double>{x,
+                                             y_c,
+                                             z_mid,
+                                             time,
+                                             computed,
+                                             reference,
+                                             std::abs(computed - reference)});
+    };
     for (const auto &[key, ud] : rows)
       {
         const double x         = key * scene.dx;
         const double computed  = 0.5 * (ud.first - ud.second) - uniform;
         const double reference = sneddon_half_opening(x - x_c, p, l_c, E, nu);
-        csv.row("half_opening",
-                dim == 2 ? std::vector<double>{x,
-                                               y_c,
-                                               time,
-                                               computed,
-                                               reference,
-                                               std::abs(computed - reference)} :
-                           std::vector<double>{x,
-                                               y_c,
-                                               z_mid,
-                                               time,
-                                               computed,
-                                               reference,
-                                               std::abs(computed - reference)});
+        row("half_opening", x, computed, reference);
+        // The check's own measure, |u/u_S - 1| where Sneddon's opening is
+        // not near zero: the quantity a study of the opening compares.
         if (std::abs(x - x_c) <= 0.8 * l_c + 1e-9)
-          check.max_relative_error =
-            std::max(check.max_relative_error,
-                     std::abs(computed / reference - 1));
+          {
+            row("half_opening/sneddon", x, computed / reference, 1.);
+            check.max_relative_error =
+              std::max(check.max_relative_error,
+                       std::abs(computed / reference - 1));
+          }
         if (std::abs(x - x_c) < best_centre)
           {
             best_centre          = std::abs(x - x_c);
