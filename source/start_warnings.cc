@@ -53,7 +53,7 @@ namespace hfpd
               << tau
               << " > 1: where the pressure diffuses little over a step, "
                  "the staggered step returns a pressure error about that "
-                 "many times larger one step later, and the run diverges "
+                 "many times larger one step later, and the run can diverge "
                  "(doc/theory_fluid_driven.md section 8). Use 'fixed "
                  "stress' or 'monolithic'.";
             warnings.push_back(s.str());
@@ -125,10 +125,11 @@ namespace hfpd
       {
         std::ostringstream s;
         s << "'Material/Poisson's ratio nu' = " << m.poissons_ratio
-          << " > 0.45: the PD skeleton loses stiffness at its surfaces the "
-             "more, the larger K/G is; on Ex. 1 (prm/consolidation_1d.prm) "
-             "the final settlement is 0.6 % off at nu = 0.3, 8.5 % at 0.45 "
-             "and 25 % at 0.49 (doc/stability.md).";
+          << " > 0.45: the PD skeleton is too soft in confined "
+             "compression, the more so the larger K/G; on Ex. 1 "
+             "(prm/consolidation_1d.prm) the final settlement is 0.6 % off "
+             "at nu = 0.3, 8.5 % at 0.45 and 25 % at 0.49 "
+             "(doc/stability.md).";
         warnings.push_back(s.str());
       }
     return warnings;

@@ -33,11 +33,11 @@ namespace hfpd
       if (nu > 0.49)
         throw InputError(
           "entry 'Material/Poisson's ratio nu' = " + to_text(nu) +
-          ": above 0.49 the PD skeleton is no model of the rock. Its "
-          "stiffness lost at the surfaces grows with K/G: on Ex. 1 "
-          "(prm/consolidation_1d.prm) the final settlement is 25 % off at "
-          "0.49, 53 % at 0.499 and 205 % at 0.4999 (doc/stability.md). "
-          "Give nu <= 0.49.");
+          ": above 0.49 the PD skeleton is no model of the rock. It is "
+          "too soft in confined compression, the more so the larger K/G: "
+          "on Ex. 1 (prm/consolidation_1d.prm) the final settlement is "
+          "25 % off at 0.49, 53 % at 0.499 and 205 % at 0.4999 "
+          "(doc/stability.md). Give nu <= 0.49.");
       if (prm.material.fracture_energy == 0 && prm.solid.critical_stretch == 0)
         throw InputError(
           "entry 'Material/Fracture energy Gc' = 0, with 'Solid/Critical "
