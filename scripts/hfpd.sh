@@ -6,7 +6,8 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-packages="libdeal.ii-dev libmumps-dev libopenblas0-serial numdiff cmake make g++ openmpi-bin clang-format git"
+# python3 and procps (pgrep): the tests of tests/extremes and tests/scripts.
+packages="libdeal.ii-dev libmumps-dev libopenblas0-serial numdiff cmake make g++ openmpi-bin clang-format git python3 procps"
 missing=""
 for p in $packages; do
   dpkg -s "$p" >/dev/null 2>&1 || missing="$missing $p"
