@@ -14,6 +14,16 @@
 
 namespace hfpd
 {
+  namespace
+  {
+    // The largest cumulative fluid-balance error a run may reach: well
+    // above what the coupling's and the solvers' tolerances leave (at most
+    // 6e-5 in the tests, 3e-5 in the extremes matrix), well below a run
+    // that has lost its fluid (1.5 for the stabilised single pass in a
+    // tight rock).
+    constexpr double max_balance_error = 1e-2;
+  } // namespace
+
   template <int dim>
   RunOutput<dim>::RunOutput(const SceneFields<dim> &fields)
     : fields(fields)
@@ -163,6 +173,24 @@ namespace hfpd
     for (const double v : probe_evaluator->evaluate(p))
       row.push_back(v);
     probes.row(row);
+    // The step's rows are written; a run that has lost track of its fluid
+    // stops here rather than going on with results that mean nothing.
+    if (!(std::abs(error) <= max_balance_error))
+      {
+        std::ostringstream s;
+        s << "step " << step << " (t = " << time
+          << " s): the fluid balance fails: (stored - injected - inflow)/"
+             "scale = "
+          << error << ", beyond " << max_balance_error << " (stored " << stored
+          << ", injected " << injected << ", boundary inflow "
+          << boundary_inflow << " m^" << dim
+          << "). A coupling that did not converge (a "
+          << "tighter 'Fluid driven/Coupling tolerance', or 'Coupling "
+             "scheme = monolithic'), a pressure solver stopped early "
+             "('Linear solver/Relative tolerance') or a cascade of detached "
+             "nodes are the usual causes.";
+        throw NumericalError(s.str());
+      }
   }
 
   template <int dim>
