@@ -62,7 +62,7 @@ namespace hfpd
   {
     TimeGrid::check(prm);
     kind->check(scene, prm);
-    check_memory(scene, scene.has_cracks() || kind->needs_solid(), comm);
+    check_memory(scene, creates_pd_nodes(), comm);
     if (prm.verification.exact_solution != "none")
       check = ExactSolutionCheck<dim>::registry().create(
         prm.verification.exact_solution, scene, prm);
@@ -82,7 +82,7 @@ namespace hfpd
     flow.attach_timer(timer);
     flow.setup();
     const bool mechanics = kind->needs_solid();
-    if (scene.has_cracks() || mechanics)
+    if (creates_pd_nodes())
       {
         solid = std::make_unique<PeridynamicSolid<dim>>(scene,
                                                         flow.dof_handler(),
@@ -121,6 +121,13 @@ namespace hfpd
     output = std::make_unique<RunOutput<dim>>(*fields);
     if (check)
       check->setup(*fields);
+  }
+
+  template <int dim>
+  bool
+  HydraulicFractureProblem<dim>::creates_pd_nodes() const
+  {
+    return scene.has_cracks() || kind->needs_solid();
   }
 
   template <int dim>

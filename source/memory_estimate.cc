@@ -22,9 +22,8 @@ namespace hfpd
     constexpr double bytes_per_fe_vertex[] = {0., 0., 1000., 3000.};
     constexpr double bytes_per_bond[]      = {0., 0., 270., 400.};
 
-    // Cells as Scene::create_mesh() makes them: a cell of side h splits
-    // while its gap to the fine region is below 'Cells per coarsening
-    // level' times h, down to dx. Stops counting at the budget.
+    // Cells as Scene::create_mesh() makes them (Scene::splits_cell()),
+    // without building them. Stops counting at the budget.
     template <int dim>
     double
     count_cells(const Scene<dim> &scene,
@@ -37,10 +36,7 @@ namespace hfpd
       Point<dim> high = low;
       for (unsigned int d = 0; d < dim; ++d)
         high[d] += h;
-      const bool split =
-        h >= 1.5 * scene.dx && scene.gap_to_fine_region(low, high) <
-                                 scene.cells_per_level * h - 1e-8 * scene.dx;
-      if (!split)
+      if (!scene.splits_cell(low, high, h))
         {
           budget -= 1;
           return 1;

@@ -606,24 +606,29 @@ namespace hfpd
     // region is below 'Cells per coarsening level' times h. Cells touching
     // the region are always split, so every vertex in its closure ends up
     // on cells of dx only and none of them hangs.
-    const double tolerance = 1e-8 * dx;
     for (unsigned int level = 0; level < coarsening_levels; ++level)
       {
         for (const auto &cell : tria.active_cell_iterators())
           if (cell->is_locally_owned())
             {
-              const auto   box = cell->bounding_box();
-              const double h   = box.side_length(0);
-              if (h < 1.5 * dx)
-                continue;
-              const double gap =
-                gap_to_fine_region(box.get_boundary_points().first,
-                                   box.get_boundary_points().second);
-              if (gap < cells_per_level * h - tolerance)
+              const auto box = cell->bounding_box();
+              if (splits_cell(box.get_boundary_points().first,
+                              box.get_boundary_points().second,
+                              box.side_length(0)))
                 cell->set_refine_flag();
             }
         tria.execute_coarsening_and_refinement();
       }
+  }
+
+  template <int dim>
+  bool
+  Scene<dim>::splits_cell(const Point<dim> &a,
+                          const Point<dim> &b,
+                          const double      h) const
+  {
+    return h >= 1.5 * dx &&
+           gap_to_fine_region(a, b) < cells_per_level * h - 1e-8 * dx;
   }
 
   template <int dim>

@@ -53,6 +53,11 @@ namespace hfpd
     }
 
   private:
+    /// Whether the scene has PD nodes: for its cracks' damage or for a
+    /// solid the kind solves ("model only what a scene requires").
+    bool
+    creates_pd_nodes() const;
+
     void
     setup();
     /// After a step: damage (if bonds broke), aperture (with 'Aperture

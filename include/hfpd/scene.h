@@ -57,6 +57,13 @@ namespace hfpd
     double
     gap_to_fine_region(const Point<dim> &a, const Point<dim> &b) const;
 
+    /// Whether create_mesh() splits the cell [@p a, @p b] of side @p h: it
+    /// is coarser than dx and its gap to the fine region is below 'Cells
+    /// per coarsening level' times h (the memory estimate counts cells by
+    /// the same rule).
+    bool
+    splits_cell(const Point<dim> &a, const Point<dim> &b, const double h) const;
+
     bool
     contains(const Point<dim> &p, const double tolerance = 1e-10) const;
 

@@ -15,29 +15,24 @@ namespace hfpd
 
   namespace
   {
-    std::string
-    to_text(const double x)
-    {
-      std::ostringstream s;
-      s << x;
-      return s.str();
-    }
-
     // What makes a quasi-static PD solid meaningless rather than
     // inaccurate.
     template <int dim>
     void
     check_solid_material(const Scene<dim> &scene, const Parameters &prm)
     {
-      const double nu = prm.material.poissons_ratio;
+      std::ostringstream s;
+      const double       nu = prm.material.poissons_ratio;
       if (nu > 0.49)
-        throw InputError(
-          "entry 'Material/Poisson's ratio nu' = " + to_text(nu) +
-          ": above 0.49 the PD skeleton is no model of the rock. It is "
-          "too soft in confined compression, the more so the larger K/G: "
-          "on Ex. 1 (prm/consolidation_1d.prm) the final settlement is "
-          "25 % off at 0.49, 53 % at 0.499 and 205 % at 0.4999 "
-          "(doc/stability.md). Give nu <= 0.49.");
+        {
+          s << "entry 'Material/Poisson's ratio nu' = " << nu
+            << ": above 0.49 the PD skeleton is no model of the rock. It is "
+               "too soft in confined compression, the more so the larger "
+               "K/G: on Ex. 1 (prm/consolidation_1d.prm) the final "
+               "settlement is 25 % off at 0.49, 53 % at 0.499 and 205 % at "
+               "0.4999 (doc/stability.md). Give nu <= 0.49.";
+          throw InputError(s.str());
+        }
       if (prm.material.fracture_energy == 0 && prm.solid.critical_stretch == 0)
         throw InputError(
           "entry 'Material/Fracture energy Gc' = 0, with 'Solid/Critical "
@@ -57,16 +52,18 @@ namespace hfpd
                 covered += layer;
             const double length = scene.upper_right[d] - scene.lower_left[d];
             if (covered >= length - 1e-8 * scene.dx)
-              throw InputError(
-                "entry 'Solid boundary conditions/Layer thickness' = " +
-                to_text(layer) +
-                ": the layers of the constrained sides "
-                "cover the whole box along " +
-                std::string(1, "xyz"[d]) + " (" + to_text(length) +
-                " m), so every node would be prescribed. A layer of "
-                "2 delta = " +
-                to_text(2 * scene.horizon) +
-                " m is what removes the PD surface effect.");
+              {
+                s << "entry 'Solid boundary conditions/Layer thickness' = "
+                  << layer
+                  << ": the layers of the constrained sides cover the whole "
+                     "box along "
+                  << "xyz"[d] << " (" << length
+                  << " m), so every node would be prescribed. A layer of "
+                     "2 delta = "
+                  << 2 * scene.horizon
+                  << " m is what removes the PD surface effect.";
+                throw InputError(s.str());
+              }
           }
     }
   } // namespace
