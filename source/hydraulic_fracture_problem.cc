@@ -23,7 +23,9 @@
 #include <hfpd/time_grid.h>
 
 #include <csignal>
+#include <filesystem>
 #include <iomanip>
+#include <set>
 #include <sstream>
 #include <sys/resource.h>
 
@@ -45,15 +47,19 @@ namespace hfpd
   HydraulicFractureProblem<dim>::HydraulicFractureProblem(
     const Parameters       &prm,
     const ParameterHandler &prm_handler,
-    const MPI_Comm          comm)
+    const MPI_Comm          comm,
+    TimerOutput            &timer,
+    const Timer            &wall,
+    const RunStart          start)
     : prm(prm)
     , prm_handler(prm_handler)
     , comm(comm)
     , pcout(std::cout, Utilities::MPI::this_mpi_process(comm) == 0)
-    // Each rank times itself (MPI_COMM_SELF); print_wall_time_statistics()
-    // gathers min/avg/max over the ranks at the end. A timer on the world
-    // communicator would print a warning whenever an input error unwinds.
-    , timer(pcout, TimerOutput::never, TimerOutput::wall_times)
+    , timer(timer)
+    , wall(wall)
+    , start(start)
+    , checkpoint_interval(
+        CheckpointInterval::parse(prm.output.checkpoint_interval))
     , scene(prm)
     , kind(SceneKind<dim>::registry().create(prm.scene.kind, prm))
     , tria(comm)
@@ -206,22 +212,34 @@ namespace hfpd
 
   // @sect4{run(): the one time loop}
   template <int dim>
-  void
+  RunEnd
   HydraulicFractureProblem<dim>::run()
   {
-    Timer wall;
     setup();
+    TimeGrid   time(prm, check ? check->stop_times() : std::vector<double>());
+    const bool resumed =
+      start != RunStart::fresh && resume_from_checkpoint(time);
     auto columns = kind->statistics_columns();
     if (scene.grows_zone() && quasi_static)
       columns.insert(columns.end(), {"pd_nodes", "pd_nodes_switched"});
     output->open(prm_handler, columns, check != nullptr);
-    print_banner();
-    // Printed in quiet runs too: the tests show what a scene warns of.
-    for (const auto &w :
-         start_warnings(scene, prm, kind->needs_solid(), coupling))
-      pcout << "hfpd: warning: " << w << std::endl;
+    // A checkpoint of an earlier run must not be resumed with this run's
+    // files.
+    if (!resumed && Utilities::MPI::this_mpi_process(comm) == 0)
+      std::filesystem::remove(checkpoint_path());
+    if (start != RunStart::checkpoint)
+      {
+        print_banner();
+        // Printed in quiet runs too: the tests show what a scene warns of.
+        for (const auto &w :
+             start_warnings(scene, prm, kind->needs_solid(), coupling))
+          pcout << "hfpd: warning: " << w << std::endl;
+        if (resumed)
+          pcout << "hfpd: resumed from " << checkpoint_path() << " at step "
+                << time.step_number() << " (t = " << time.current() << " s)"
+                << std::endl;
+      }
 
-    TimeGrid time(prm, check ? check->stop_times() : std::vector<double>());
     // Names the step by the time it reaches, as the statistics do.
     const auto at_step = [](const unsigned int step, const double t) {
       std::ostringstream s;
@@ -230,22 +248,25 @@ namespace hfpd
     };
     // The kind's state at t = 0+, if it has one (consolidation: the
     // undrained response), is step 0.
-    try
+    if (!resumed)
       {
-        if (auto initial = kind->initial_step(properties_changed))
+        try
           {
-            properties_changed = false;
-            record(time, 0., *initial);
+            if (auto initial = kind->initial_step(properties_changed))
+              {
+                properties_changed = false;
+                record(time, 0., *initial);
+              }
+            else
+              output->record_samples(time);
           }
-        else
-          output->record_samples(time);
+        catch (const NumericalError &e)
+          {
+            throw NumericalError(at_step(0, time.current()) + e.what());
+          }
+        output->write_vtu(0.);
       }
-    catch (const NumericalError &e)
-      {
-        throw NumericalError(at_step(0, time.current()) + e.what());
-      }
-    output->write_vtu(0.);
-    if (!is_quiet())
+    if (!is_quiet() && start != RunStart::checkpoint)
       kind->print_start(pcout);
 
     while (!time.is_at_end())
@@ -288,15 +309,29 @@ namespace hfpd
             // so that it can be looked at.
             if (!written)
               output->write_vtu(time.current());
+            if (!time.is_at_end())
+              write_checkpoint(time);
             pcout << "hfpd: stopped by "
                   << (stop_signal == SIGINT ? "SIGINT" : "SIGTERM")
                   << " after step " << step << " (t = " << time.current()
-                  << " s of " << time.end() << " s); the summary is of the "
-                  << "steps taken" << std::endl;
+                  << " s of " << time.end() << " s)"
+                  << (time.is_at_end() ? "" :
+                                         "; checkpoint written, continue "
+                                         "with --resume")
+                  << "; the summary is of the steps taken" << std::endl;
             break;
+          }
+        if (!time.is_at_end() && checkpoint_due(step))
+          {
+            write_checkpoint(time);
+            return RunEnd::checkpointed;
           }
       }
 
+    // At the end too, so that a later 'Time/End time' continues from here.
+    if (!stop_signal &&
+        (checkpoint_interval.steps > 0 || checkpoint_interval.seconds > 0))
+      write_checkpoint(time);
     if (check)
       check->print_summary(pcout);
     kind->print_summary(pcout);
@@ -307,7 +342,131 @@ namespace hfpd
             << " finite element vertices became PD nodes; "
             << solid->n_global_peridynamic_nodes() << " PD nodes at the end"
             << std::endl;
-    print_timing(wall.wall_time());
+    print_timing();
+    return stop_signal ? RunEnd::stopped : RunEnd::finished;
+  }
+
+  // @sect4{Checkpoints}
+  //
+  // A checkpoint is the state at the end of a step. After writing one the
+  // run goes on from what it wrote, as a resumed run does (main() builds a
+  // new problem from it): what the solvers keep between steps (the
+  // multigrid hierarchies, a factorisation, the coupling's extrapolation)
+  // is then rebuilt alike in both, and a resumed run repeats the
+  // uninterrupted one bit for bit on the same number of ranks.
+  template <int dim>
+  std::string
+  HydraulicFractureProblem<dim>::checkpoint_path() const
+  {
+    return prm.scene.output_directory + "/checkpoint.bin";
+  }
+
+  template <int dim>
+  bool
+  HydraulicFractureProblem<dim>::checkpoint_due(const unsigned int step) const
+  {
+    if (checkpoint_interval.steps > 0)
+      return step % checkpoint_interval.steps == 0;
+    if (checkpoint_interval.seconds > 0)
+      return Utilities::MPI::broadcast(
+        comm, since_checkpoint.wall_time() >= checkpoint_interval.seconds, 0);
+    return false;
+  }
+
+  template <int dim>
+  void
+  HydraulicFractureProblem<dim>::write_checkpoint(TimeGrid &time)
+  {
+    TimerOutput::Scope t(timer, "checkpoint");
+    Checkpoint<dim>    checkpoint(flow.dof_handler(),
+                               scene.lower_left,
+                               scene.dx,
+                               comm);
+    serialize(checkpoint, time);
+    checkpoint.write(checkpoint_path());
+  }
+
+  template <int dim>
+  bool
+  HydraulicFractureProblem<dim>::resume_from_checkpoint(TimeGrid &time)
+  {
+    const bool exists =
+      Utilities::MPI::broadcast(comm,
+                                std::filesystem::exists(checkpoint_path()),
+                                0);
+    if (!exists)
+      {
+        if (start == RunStart::checkpoint)
+          throw NumericalError("the checkpoint just written, " +
+                               checkpoint_path() + ", has gone.");
+        pcout << "hfpd: --resume: no checkpoint in "
+              << prm.scene.output_directory << "/; starting at t = 0"
+              << std::endl;
+        return false;
+      }
+    TimerOutput::Scope t(timer, "checkpoint");
+    Checkpoint<dim>    checkpoint(
+      flow.dof_handler(), scene.lower_left, scene.dx, comm, checkpoint_path());
+    serialize(checkpoint, time);
+    if (time.current() > time.end() * (1 + 1e-12))
+      throw InputError(
+        "cannot resume: the checkpoint is at t = " +
+        std::to_string(time.current()) +
+        " s, beyond 'Time/End time' = " + std::to_string(time.end()) + " s.");
+    return true;
+  }
+
+  template <int dim>
+  void
+  HydraulicFractureProblem<dim>::serialize(Checkpoint<dim> &checkpoint,
+                                           TimeGrid        &time)
+  {
+    // The entries a resumed run may change: how long it runs and what it
+    // shows, not what it computes.
+    const std::set<std::string> may_change = {"Scene/Output directory",
+                                              "Time/End time",
+                                              "Output/Checkpoint interval",
+                                              "Output/Output interval",
+                                              "Output/Screen",
+                                              "Output/Timing",
+                                              "Output/Write VTU"};
+    const auto                  now        = Parameters::entries(prm_handler);
+    std::vector<std::string>    entries;
+    for (const auto &[path, value] : now)
+      entries.push_back(path + " = " + value);
+    checkpoint.texts("parameters", entries);
+    for (const auto &entry : entries)
+      {
+        const auto split = entry.find(" = ");
+        const auto path  = entry.substr(0, split);
+        const auto value = entry.substr(split + 3);
+        const auto it    = now.find(path);
+        if (!may_change.count(path) && (it == now.end() || it->second != value))
+          throw InputError(
+            "cannot resume from " + checkpoint_path() +
+            ": it was written with '" + path + "' = '" + value +
+            "', the scene now has '" +
+            (it == now.end() ? std::string("(no such entry)") : it->second) +
+            "'. Only 'Time/End time', 'Scene/Output directory' and the "
+            "Output entries Checkpoint interval, Output interval, Screen, "
+            "Timing and Write VTU may change; run without --resume to start "
+            "again.");
+      }
+    time.serialize(checkpoint);
+    flow.serialize(checkpoint);
+    if (quasi_static)
+      quasi_static->serialize(checkpoint);
+    else if (solid)
+      solid->serialize(checkpoint);
+    kind->serialize(checkpoint);
+    if (check)
+      check->serialize(checkpoint);
+    output->serialize(checkpoint);
+    if (checkpoint.saving())
+      return;
+    if (solid)
+      update_properties(true);
+    properties_changed = true;
   }
 
   // The plate's equilibrium at the end: a force plate's reaction against
@@ -355,7 +514,7 @@ namespace hfpd
 
   template <int dim>
   void
-  HydraulicFractureProblem<dim>::print_timing(const double wall_time) const
+  HydraulicFractureProblem<dim>::print_timing() const
   {
     if (prm.output.timing)
       {
@@ -366,7 +525,7 @@ namespace hfpd
         pcout.get_stream().unsetf(std::ios_base::floatfield);
       }
     if (!is_quiet())
-      pcout << "Wall time: " << std::setprecision(3) << wall_time << " s"
+      pcout << "Wall time: " << std::setprecision(3) << wall.wall_time() << " s"
             << std::endl;
   }
 
@@ -377,6 +536,44 @@ namespace hfpd
     return prm.output.screen == ScreenOutput::quiet;
   }
 
+  template <int dim>
+  int
+  run_scene(const Parameters       &prm,
+            const ParameterHandler &prm_handler,
+            const MPI_Comm          comm,
+            const bool              resume)
+  {
+    ConditionalOStream pcout(std::cout,
+                             Utilities::MPI::this_mpi_process(comm) == 0);
+    // Each rank times itself (MPI_COMM_SELF); print_wall_time_statistics()
+    // gathers min/avg/max over the ranks at the end. A timer on the world
+    // communicator would print a warning whenever an input error unwinds.
+    TimerOutput timer(pcout, TimerOutput::never, TimerOutput::wall_times);
+    Timer       wall;
+    auto        start = resume ? RunStart::resume : RunStart::fresh;
+    while (true)
+      {
+        HydraulicFractureProblem<dim> problem(
+          prm, prm_handler, comm, timer, wall, start);
+        const auto end = problem.run();
+        if (end == RunEnd::stopped)
+          return StopRequest::exit_code;
+        if (end == RunEnd::finished)
+          return 0;
+        start = RunStart::checkpoint;
+      }
+  }
+
   template class HydraulicFractureProblem<2>;
   template class HydraulicFractureProblem<3>;
+  template int
+  run_scene<2>(const Parameters &,
+               const ParameterHandler &,
+               const MPI_Comm,
+               const bool);
+  template int
+  run_scene<3>(const Parameters &,
+               const ParameterHandler &,
+               const MPI_Comm,
+               const bool);
 } // namespace hfpd

@@ -3,6 +3,8 @@
 //   hfpd scene.prm                 run a scene (mpirun -np N hfpd scene.prm)
 //   hfpd scene.prm --set "Geometry/Grid spacing dx = 0.005" ...
 //                                  the same with entries replaced
+//   hfpd scene.prm --resume        continue from the output folder's
+//                                  checkpoint
 //   hfpd --print-parameters        every entry with documentation, default
 //                                  and allowed values
 #include <deal.II/base/mpi.h>
@@ -25,7 +27,8 @@ namespace
   print_usage()
   {
     std::cout
-      << "Usage: hfpd SCENE.prm [--set \"Subsection/Entry = value\"]...\n"
+      << "Usage: hfpd SCENE.prm [--set \"Subsection/Entry = value\"]... "
+         "[--resume]\n"
          "                               run a scene\n"
          "       hfpd --print-parameters print every entry with its "
          "documentation, default and allowed values\n"
@@ -41,6 +44,15 @@ namespace
          "the file: an unknown name or a bad value stops before any output "
          "(exit 2),\n"
          "and used_parameters.prm records the value that ran.\n"
+         "\n--resume continues from the checkpoint in the scene's output "
+         "folder ('Output/\n"
+         "Checkpoint interval'; SIGINT and SIGTERM write one too), on any "
+         "number of ranks,\n"
+         "appending to the CSV files; without a checkpoint it starts at t = "
+         "0. Only\n"
+         "'Time/End time', 'Scene/Output directory' and Output entries that "
+         "do not change\n"
+         "the results may differ from the run that wrote it.\n"
          "\nScene kinds ('Scene/Kind'):\n"
       << hfpd::registered_descriptions("scene kind")
       << "\nExact solutions ('Verification/Exact solution'):\n"
@@ -69,10 +81,13 @@ main(int argc, char **argv)
   std::string              argument;
   std::vector<std::string> overrides;
   bool                     command_line_ok = true;
+  bool                     resume          = false;
   for (int i = 1; i < argc; ++i)
     {
       const std::string word = argv[i];
-      if (word == "--set" && i + 1 < argc)
+      if (word == "--resume")
+        resume = true;
+      else if (word == "--set" && i + 1 < argc)
         overrides.emplace_back(argv[++i]);
       else if (word.rfind("--set=", 0) == 0)
         overrides.emplace_back(word.substr(6));
@@ -88,7 +103,7 @@ main(int argc, char **argv)
       return 0;
     }
   if (!command_line_ok || argument.empty() ||
-      (argument == "--print-parameters" && !overrides.empty()))
+      (argument == "--print-parameters" && (!overrides.empty() || resume)))
     {
       if (root)
         print_usage();
@@ -108,16 +123,9 @@ main(int argc, char **argv)
         }
       prm.read(prm_handler, argument, overrides);
       hfpd::StopRequest::install();
-      const auto run = [&](auto &&problem) {
-        problem.run();
-        return problem.stopped_by();
-      };
-      const int signal =
-        prm.dimension == 2 ?
-          run(hfpd::HydraulicFractureProblem<2>(prm, prm_handler, comm)) :
-          run(hfpd::HydraulicFractureProblem<3>(prm, prm_handler, comm));
-      if (signal)
-        return hfpd::StopRequest::exit_code;
+      return prm.dimension == 2 ?
+               hfpd::run_scene<2>(prm, prm_handler, comm, resume) :
+               hfpd::run_scene<3>(prm, prm_handler, comm, resume);
     }
   catch (const hfpd::InputError &e)
     {
@@ -142,5 +150,4 @@ main(int argc, char **argv)
         MPI_Abort(comm, 4);
       return 4;
     }
-  return 0;
 }

@@ -85,6 +85,33 @@ namespace hfpd
     print_tree(tree, out, "");
   }
 
+  namespace
+  {
+    void
+    collect_entries(const boost::property_tree::ptree  &tree,
+                    const std::string                  &path,
+                    std::map<std::string, std::string> &entries)
+    {
+      for (const auto &[key, node] : tree)
+        if (const auto value = node.get_optional<std::string>("value"))
+          entries[path + demangle_json_key(key)] = *value;
+        else
+          collect_entries(node, path + demangle_json_key(key) + "/", entries);
+    }
+  } // namespace
+
+  std::map<std::string, std::string>
+  Parameters::entries(const ParameterHandler &prm)
+  {
+    std::stringstream json;
+    prm.print_parameters(json, ParameterHandler::JSON);
+    boost::property_tree::ptree tree;
+    boost::property_tree::read_json(json, tree);
+    std::map<std::string, std::string> result;
+    collect_entries(tree, "", result);
+    return result;
+  }
+
   void
   Parameters::read(ParameterHandler               &prm,
                    const std::string              &filename,

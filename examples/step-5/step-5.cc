@@ -276,10 +276,8 @@ main(int argc, char **argv)
       dealii::ParameterHandler handler;
       hfpd::Parameters         prm;
       prm.read(handler, argc > 1 ? argv[1] : "step-5.prm");
-      if (prm.dimension == 2)
-        hfpd::HydraulicFractureProblem<2>(prm, handler, comm).run();
-      else
-        hfpd::HydraulicFractureProblem<3>(prm, handler, comm).run();
+      return prm.dimension == 2 ? hfpd::run_scene<2>(prm, handler, comm) :
+                                  hfpd::run_scene<3>(prm, handler, comm);
     }
   catch (const hfpd::InputError &e)
     {

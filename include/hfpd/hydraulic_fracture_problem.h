@@ -14,6 +14,7 @@
 
 #include <hfpd/coupling/damage_permeability_coupling.h>
 #include <hfpd/flow/darcy_flow.h>
+#include <hfpd/output/checkpoint.h>
 #include <hfpd/output/run_output.h>
 #include <hfpd/parameters.h>
 #include <hfpd/peridynamics/peridynamic_solid.h>
@@ -21,6 +22,7 @@
 #include <hfpd/scene.h>
 #include <hfpd/scene_fields.h>
 #include <hfpd/scene_kinds/scene_kind.h>
+#include <hfpd/time_grid.h>
 #include <hfpd/verification/exact_solution_check.h>
 
 #include <memory>
@@ -30,19 +32,49 @@ namespace hfpd
 {
   using namespace dealii;
 
+  /// Where a run starts.
+  enum class RunStart
+  {
+    /// At t = 0 (an old checkpoint in the output folder is removed).
+    fresh,
+    /// From the output folder's checkpoint, if there is one ('hfpd
+    /// SCENE.prm --resume'), else at t = 0.
+    resume,
+    /// From the checkpoint just written (the in-memory restart after a
+    /// checkpoint), without printing the start again.
+    checkpoint
+  };
+
+  /// How run() ended.
+  enum class RunEnd
+  {
+    /// At 'Time/End time'.
+    finished,
+    /// After writing a checkpoint; the caller continues from it with a new
+    /// problem (RunStart::checkpoint).
+    checkpointed,
+    /// By SIGINT or SIGTERM (stopped_by()), after writing a checkpoint.
+    stopped
+  };
+
   template <int dim>
   class HydraulicFractureProblem
   {
   public:
     /// Builds and validates the scene, the scene kind and the check; throws
-    /// InputError before anything is written.
+    /// InputError before anything is written. @p timer and @p wall time
+    /// the whole run, over its restarts.
     HydraulicFractureProblem(const Parameters       &prm,
                              const ParameterHandler &prm_handler,
-                             const MPI_Comm          comm);
+                             const MPI_Comm          comm,
+                             TimerOutput            &timer,
+                             const Timer            &wall,
+                             const RunStart          start = RunStart::fresh);
 
-    /// Sets up and runs the scene from t = 0 to 'Time/End time', or to the
-    /// end of the step in which SIGINT or SIGTERM arrived (StopRequest).
-    void
+    /// Sets up and runs the scene from t = 0 (or the checkpoint) to
+    /// 'Time/End time', to the next checkpoint, or to the end of the step in
+    /// which SIGINT or SIGTERM arrived (StopRequest).
+    RunEnd
     run();
 
     /// The signal that ended the run early, 0 if it ran to its end.
@@ -52,7 +84,25 @@ namespace hfpd
       return stop_signal;
     }
 
+    /// The checkpoint's file in the output folder.
+    std::string
+    checkpoint_path() const;
+
   private:
+    /// Write or read the whole state; reading refuses a checkpoint of a
+    /// scene whose entries changed, other than those a resume may change.
+    void
+    serialize(Checkpoint<dim> &checkpoint, TimeGrid &time);
+    /// Read the checkpoint into the set-up problem; false (at t = 0) if
+    /// RunStart::resume finds none.
+    bool
+    resume_from_checkpoint(TimeGrid &time);
+    void
+    write_checkpoint(TimeGrid &time);
+    /// Whether a checkpoint is due after @p step (the same on every rank).
+    bool
+    checkpoint_due(const unsigned int step) const;
+
     /// Whether the scene has PD nodes: for its cracks' damage or for a
     /// solid the kind solves ("model only what a scene requires").
     bool
@@ -75,7 +125,7 @@ namespace hfpd
     void
     print_plate_summary(const double t) const;
     void
-    print_timing(const double wall_time) const;
+    print_timing() const;
     bool
     is_quiet() const;
 
@@ -83,7 +133,11 @@ namespace hfpd
     const ParameterHandler                   &prm_handler;
     MPI_Comm                                  comm;
     ConditionalOStream                        pcout;
-    TimerOutput                               timer;
+    TimerOutput                              &timer;
+    const Timer                              &wall;
+    const RunStart                            start;
+    const CheckpointInterval                  checkpoint_interval;
+    Timer                                     since_checkpoint;
     Scene<dim>                                scene;
     std::unique_ptr<SceneKind<dim>>           kind;
     std::unique_ptr<ExactSolutionCheck<dim>>  check;
@@ -99,6 +153,17 @@ namespace hfpd
     std::unique_ptr<SceneFields<dim>>         fields;
     std::unique_ptr<RunOutput<dim>>           output;
   };
+
+  /// Runs the scene of @p prm from t = 0 (or, with @p resume, from the
+  /// output folder's checkpoint) to its end, going on after each checkpoint
+  /// with a problem built from it; returns the exit code (0, or
+  /// StopRequest::exit_code). Throws InputError and NumericalError.
+  template <int dim>
+  int
+  run_scene(const Parameters       &prm,
+            const ParameterHandler &prm_handler,
+            const MPI_Comm          comm,
+            const bool              resume = false);
 
   /// Peak resident memory summed over the ranks [bytes].
   double

@@ -19,6 +19,7 @@
 #include <hfpd/scene_parameters.h>
 #include <hfpd/verification/verification_parameters.h>
 
+#include <map>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -74,6 +75,10 @@ namespace hfpd
     /// allowed values, in .prm syntax (hfpd --print-parameters).
     static void
     print_documented(ParameterHandler &prm, std::ostream &out);
+
+    /// Every entry of @p prm as "Subsection/Entry" to its value.
+    static std::map<std::string, std::string>
+    entries(const ParameterHandler &prm);
 
     /// The same from text (used by the tests).
     void

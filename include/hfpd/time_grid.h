@@ -79,6 +79,15 @@ namespace hfpd
       return is_at_any(sample_times);
     }
 
+    /// Write or read the time and the step number (a Checkpoint).
+    template <class Checkpoint>
+    void
+    serialize(Checkpoint &checkpoint)
+    {
+      checkpoint.value("time/time", time);
+      checkpoint.value("time/step", step);
+    }
+
   private:
     /// Two times closer than this are the same: 1e-9 of the base step, or
     /// of the time itself once rounding in t exceeds that.

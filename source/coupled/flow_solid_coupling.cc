@@ -319,6 +319,31 @@ namespace hfpd
     solid.set_free_displacement(u);
   }
 
+  template <int dim>
+  void
+  FlowSolidCoupling<dim>::serialize(Checkpoint<dim> &checkpoint)
+  {
+    const auto                   &nodes = solid.peridynamic_solid();
+    const std::vector<Point<dim>> owned(nodes.position.begin(),
+                                        nodes.position.begin() +
+                                          nodes.n_owned_nodes());
+    std::vector<double>           values(u_previous.begin(),
+                               u_previous.begin() + dim * owned.size());
+    checkpoint.node_field("coupling/previous displacement", owned, dim, values);
+    std::copy(values.begin(), values.end(), u_previous.begin());
+    bool has_pressure = p_previous.size() > 0;
+    checkpoint.value("coupling/has previous pressure", has_pressure);
+    if (has_pressure)
+      {
+        if (!checkpoint.saving())
+          p_previous = flow.pressure();
+        checkpoint.node_field("coupling/previous pressure", p_previous);
+      }
+    checkpoint.value("coupling/broke last step", broke_last_step);
+    if (!checkpoint.saving())
+      solid.set_owned(u_previous);
+  }
+
   template class FlowSolidCoupling<2>;
   template class FlowSolidCoupling<3>;
 } // namespace hfpd

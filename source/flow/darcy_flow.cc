@@ -653,6 +653,14 @@ namespace hfpd
     return iterations;
   }
 
+  template <int dim>
+  void
+  DarcyFlow<dim>::serialize(Checkpoint<dim> &checkpoint)
+  {
+    checkpoint.node_field("flow/pressure", solution);
+    checkpoint.node_field("flow/old pressure", old_solution);
+  }
+
   template class DarcyFlow<2>;
   template class DarcyFlow<3>;
 } // namespace hfpd

@@ -1,22 +1,48 @@
 #include <hfpd/errors.h>
 #include <hfpd/output/csv_file.h>
 
+#include <filesystem>
 #include <iomanip>
+#include <sstream>
 
 namespace hfpd
 {
   void
   CsvFile::open(const std::string &path,
                 const std::string &header,
-                const bool         write)
+                const bool         write,
+                const long         resume_size)
   {
     if (!write)
       return;
-    file.open(path);
+    if (resume_size >= 0)
+      {
+        std::error_code error;
+        if (std::filesystem::file_size(path, error) <
+              std::uintmax_t(resume_size) ||
+            error)
+          throw InputError("cannot resume: '" + path +
+                           "' is shorter than at the checkpoint (" +
+                           std::to_string(resume_size) +
+                           " bytes); it was changed since.");
+        std::filesystem::resize_file(path, resume_size);
+        file.open(path, std::ios::app);
+        bytes = resume_size;
+      }
+    else
+      file.open(path);
     if (!file)
       throw InputError("cannot write '" + path + "'.");
-    file << header << '\n' << std::setprecision(10);
+    if (resume_size < 0)
+      write_line(header + '\n');
+  }
+
+  void
+  CsvFile::write_line(const std::string &line)
+  {
+    file.write(line.data(), line.size());
     file.flush();
+    bytes += line.size();
   }
 
   void
@@ -24,10 +50,12 @@ namespace hfpd
   {
     if (!file.is_open())
       return;
+    std::ostringstream line;
+    line << std::setprecision(10);
     for (std::size_t i = 0; i < values.size(); ++i)
-      file << (i ? "," : "") << values[i];
-    file << '\n';
-    file.flush();
+      line << (i ? "," : "") << values[i];
+    line << '\n';
+    write_line(line.str());
   }
 
   void
@@ -35,10 +63,11 @@ namespace hfpd
   {
     if (!file.is_open())
       return;
-    file << label;
+    std::ostringstream line;
+    line << std::setprecision(10) << label;
     for (const double v : values)
-      file << ',' << v;
-    file << '\n';
-    file.flush();
+      line << ',' << v;
+    line << '\n';
+    write_line(line.str());
   }
 } // namespace hfpd

@@ -1,5 +1,9 @@
+#include <hfpd/errors.h>
 #include <hfpd/output/output_parameters.h>
 #include <hfpd/selection_parameter.h>
+
+#include <cmath>
+#include <sstream>
 
 namespace hfpd
 {
@@ -53,6 +57,45 @@ namespace hfpd
                       sample_times,
                       "Times at which the sample lines are written [s].",
                       List(Double(0)));
+    prm.add_parameter(
+      "Checkpoint interval",
+      checkpoint_interval,
+      "'none', 'N steps' or 'T s' (seconds of wall time): how often the "
+      "run writes checkpoint.bin into the output folder, the whole state "
+      "from which 'hfpd SCENE.prm --resume' continues. SIGINT and SIGTERM "
+      "write one too. A checkpoint restarts the run in memory from what it "
+      "wrote, so that a resumed run repeats the uninterrupted one exactly.",
+      Anything());
     prm.leave_subsection();
+  }
+
+  CheckpointInterval
+  CheckpointInterval::parse(const std::string &text)
+  {
+    CheckpointInterval interval;
+    std::istringstream in(text);
+    double             number = 0;
+    std::string        unit, rest;
+    if (text == "none")
+      return interval;
+    if ((in >> number) && (in >> unit) && !(in >> rest) && number > 0)
+      {
+        if (unit == "steps" || unit == "step")
+          {
+            if (number == std::floor(number) && number < 4e9)
+              {
+                interval.steps = static_cast<unsigned int>(number);
+                return interval;
+              }
+          }
+        else if (unit == "s" && std::isfinite(number))
+          {
+            interval.seconds = number;
+            return interval;
+          }
+      }
+    throw InputError("entry 'Output/Checkpoint interval' = '" + text +
+                     "': give 'none', a whole number of steps ('10 steps') "
+                     "or seconds of wall time ('600 s').");
   }
 } // namespace hfpd

@@ -86,7 +86,13 @@ namespace hfpd
     // plate's equilibrium (a force plate: the reaction equals the load).
     if (has_plate())
       header += ",plate_displacement,plate_reaction";
-    statistics.open(output_dir + "/statistics.csv", header, root);
+    const auto resume_size = [&](const unsigned int file) {
+      return resume_sizes.empty() ? -1L : long(resume_sizes.at(file));
+    };
+    statistics.open(output_dir + "/statistics.csv",
+                    header,
+                    root,
+                    resume_size(0));
 
     std::string probe_header = "time";
     for (const auto &p : fields.scene.probes)
@@ -98,13 +104,14 @@ namespace hfpd
         s << ")";
         probe_header += s.str();
       }
-    probes.open(output_dir + "/probes.csv", probe_header, root);
+    probes.open(output_dir + "/probes.csv", probe_header, root, resume_size(1));
     if (with_verification)
       verification_file.open(output_dir + "/verification.csv",
                              dim == 2 ?
                                "quantity,x,y,t,computed,reference,abs_error" :
                                "quantity,x,y,z,t,computed,reference,abs_error",
-                             root);
+                             root,
+                             resume_size(2));
   }
 
   template <int dim>
@@ -236,6 +243,42 @@ namespace hfpd
                 file.row(row);
               }
           }
+  }
+
+  template <int dim>
+  void
+  RunOutput<dim>::serialize(Checkpoint<dim> &checkpoint)
+  {
+    checkpoint.value("output/injected", injected);
+    checkpoint.value("output/boundary inflow", boundary_inflow);
+    checkpoint.value("output/stored", stored);
+    checkpoint.value("output/stabilisation", stabilisation);
+    checkpoint.value("output/balance error", last_balance_error);
+    checkpoint.value("output/vtu counter", vtu_counter);
+    for (auto *records : {&solution_records, &node_records})
+      {
+        const std::string        name = records == &solution_records ?
+                                          "output/solution records" :
+                                          "output/node records";
+        std::vector<double>      times;
+        std::vector<std::string> files;
+        for (const auto &[t, file] : *records)
+          {
+            times.push_back(t);
+            files.push_back(file);
+          }
+        checkpoint.values(name + " times", times);
+        checkpoint.texts(name + " files", files);
+        records->clear();
+        for (std::size_t k = 0; k < times.size(); ++k)
+          records->emplace_back(times[k], files.at(k));
+      }
+    std::vector<double> sizes = {double(statistics.size()),
+                                 double(probes.size()),
+                                 double(verification_file.size())};
+    checkpoint.values("output/csv sizes", sizes);
+    if (!checkpoint.saving())
+      resume_sizes = sizes;
   }
 
   template <int dim>

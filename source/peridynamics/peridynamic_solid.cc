@@ -284,6 +284,29 @@ namespace hfpd
       }
   }
 
+  // Each rank writes its owned nodes' broken bonds; every rank reads the
+  // state of its families' bonds, the halo's included, from the whole set.
+  template <int dim>
+  void
+  PeridynamicSolid<dim>::serialize(Checkpoint<dim> &checkpoint)
+  {
+    std::vector<std::pair<Point<dim>, Point<dim>>> broken;
+    if (checkpoint.saving())
+      for (std::size_t i = 0; i < n_owned_nodes(); ++i)
+        for (auto k = bonds.offsets[i]; k < bonds.offsets[i + 1]; ++k)
+          if (bonds.broken[k])
+            broken.emplace_back(position[i], position[bonds.neighbour[k]]);
+    checkpoint.node_pairs("solid/broken bonds", broken);
+    if (checkpoint.saving())
+      return;
+    for (std::size_t i = 0; i < bonds.n_nodes(); ++i)
+      for (auto k = bonds.offsets[i]; k < bonds.offsets[i + 1]; ++k)
+        bonds.broken[k] = checkpoint.contains("solid/broken bonds",
+                                              position[i],
+                                              position[bonds.neighbour[k]]);
+    update_damage();
+  }
+
   template <int dim>
   void
   PeridynamicSolid<dim>::update_damage()

@@ -206,6 +206,13 @@ namespace hfpd
         });
       }
 
+    return switch_nodes();
+  }
+
+  template <int dim>
+  types::global_dof_index
+  PeridynamicZoneGrowth<dim>::switch_nodes()
+  {
     std::size_t switched = 0;
     for (std::size_t i = 0; i < solid.n_local_nodes(); ++i)
       if (!solid.peridynamic[i] && is_peridynamic(solid.position[i]))
@@ -215,6 +222,23 @@ namespace hfpd
         }
     return Utilities::MPI::sum<types::global_dof_index>(switched,
                                                         solid.communicator());
+  }
+
+  template <int dim>
+  types::global_dof_index
+  PeridynamicZoneGrowth<dim>::restore(const std::vector<Box> &boxes)
+  {
+    // The boxes the constructor grew are the first of @p boxes.
+    grown.clear();
+    for (const auto &box : boxes)
+      {
+        grown.push_back(box);
+        for_each_lattice_point(box, [&](const Point<dim> &p) {
+          lattice_peridynamic[*lattice_index(p)] = 1;
+          return false;
+        });
+      }
+    return switch_nodes();
   }
 
   template class PeridynamicZoneGrowth<2>;

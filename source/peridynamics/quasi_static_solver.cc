@@ -505,6 +505,62 @@ namespace hfpd
 
   template <int dim>
   void
+  QuasiStaticSolver<dim>::serialize(Checkpoint<dim> &checkpoint)
+  {
+    solid.serialize(checkpoint);
+    if (growth)
+      {
+        std::vector<double> corners;
+        for (const auto &[low, high] : growth->grown_boxes())
+          for (const auto &p : {low, high})
+            for (unsigned int d = 0; d < dim; ++d)
+              corners.push_back(p[d]);
+        checkpoint.values("solid/grown boxes", corners);
+        checkpoint.value("solid/switched nodes", n_switched_nodes);
+        if (!checkpoint.saving())
+          {
+            std::vector<typename PeridynamicZoneGrowth<dim>::Box> boxes(
+              corners.size() / (2 * dim));
+            for (std::size_t b = 0; b < boxes.size(); ++b)
+              for (unsigned int d = 0; d < dim; ++d)
+                {
+                  boxes[b].first[d]  = corners[2 * dim * b + d];
+                  boxes[b].second[d] = corners[2 * dim * b + dim + d];
+                }
+            growth->restore(boxes);
+            forces.update_peridynamic_nodes();
+          }
+      }
+    const std::vector<Point<dim>> owned(solid.position.begin(),
+                                        solid.position.begin() +
+                                          solid.n_owned_nodes());
+    std::vector<double> values(u.begin(), u.begin() + dim * owned.size());
+    checkpoint.node_field("solid/displacement", owned, dim, values);
+    std::copy(values.begin(), values.end(), u.begin());
+    values.assign(pore_pressure.begin(), pore_pressure.begin() + owned.size());
+    checkpoint.node_field("solid/pore pressure", owned, 1, values);
+    std::copy(values.begin(), values.end(), pore_pressure.begin());
+    std::vector<BiotCoefficients> coefficients{biot};
+    checkpoint.records("solid/Biot coefficients", coefficients);
+    biot         = coefficients.at(0);
+    double plate = bcs.plate_displacement();
+    checkpoint.value("solid/plate displacement", plate);
+    checkpoint.value("solid/plate reaction", last_plate_reaction);
+    checkpoint.value("solid/last step", last_step);
+    checkpoint.value("solid/last time", last_time);
+    if (checkpoint.saving())
+      return;
+    bcs.set_plate_displacement(plate);
+    set_owned(u);
+    solid.halo_exchange().update(pore_pressure, 1);
+    forces.update_broken_bonds();
+    cache_valid = false;
+    ++tangent_revision_count;
+    update_frozen();
+  }
+
+  template <int dim>
+  void
   QuasiStaticSolver<dim>::displacement_change(
     const std::vector<double>     &u_old,
     TrilinosWrappers::MPI::Vector &du) const

@@ -255,6 +255,17 @@ namespace hfpd
               << " m^2, V_crack = " << last_crack_volume << " m^2" << std::endl;
       }
 
+      void
+      serialize(Checkpoint<dim> &checkpoint) override
+      {
+        staggered->serialize(checkpoint);
+        history->serialize(checkpoint);
+        checkpoint.value("fluid driven/injected volume", injected_volume);
+        checkpoint.value("fluid driven/crack volume", last_crack_volume);
+        checkpoint.value("fluid driven/balance min", balance_range.first);
+        checkpoint.value("fluid driven/balance max", balance_range.second);
+      }
+
     private:
       /// The opening volume over the cluster's extent along the crack's
       /// line, one cell beyond each end, from the displacement's components

@@ -159,6 +159,13 @@ namespace hfpd
             << ", bonds broken " << solid.bonds_broken << std::endl;
       }
 
+      void
+      serialize(Checkpoint<dim> &checkpoint) override
+      {
+        if (staggered)
+          staggered->serialize(checkpoint);
+      }
+
     private:
       double
       crack_pressure(const double t) const

@@ -174,6 +174,14 @@ namespace hfpd
         out << o.str();
       }
 
+      void
+      serialize(Checkpoint<dim> &checkpoint) override
+      {
+        checkpoint.records("check/KGD history", history);
+        checkpoint.records("check/KGD checked", checked);
+        checkpoint.value("check/KGD advances", advances);
+      }
+
     private:
       struct Sample
       {

@@ -171,6 +171,37 @@ namespace hfpd
         out.get_stream().unsetf(std::ios_base::floatfield);
       }
 
+      /// Each check as its time, approaches, point count and values.
+      void
+      serialize(Checkpoint<dim> &checkpoint) override
+      {
+        std::vector<double> flat;
+        for (const auto &c : checks)
+          {
+            flat.insert(flat.end(),
+                        {c.time,
+                         c.approach,
+                         c.approach_reference,
+                         double(c.computed.size())});
+            flat.insert(flat.end(), c.computed.begin(), c.computed.end());
+            flat.insert(flat.end(), c.reference.begin(), c.reference.end());
+          }
+        checkpoint.values("check/Mandel checks", flat);
+        if (checkpoint.saving())
+          return;
+        checks.clear();
+        for (std::size_t k = 0; k < flat.size();)
+          {
+            Check      c{flat[k], {}, {}, flat[k + 1], flat[k + 2]};
+            const auto n = std::size_t(flat[k + 3]);
+            k += 4;
+            c.computed.assign(flat.begin() + k, flat.begin() + k + n);
+            c.reference.assign(flat.begin() + k + n, flat.begin() + k + 2 * n);
+            k += 2 * n;
+            checks.push_back(c);
+          }
+      }
+
     private:
       struct Check
       {

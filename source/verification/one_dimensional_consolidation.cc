@@ -227,6 +227,13 @@ namespace hfpd
              csv);
   }
 
+  template <int dim>
+  void
+  OneDimensionalConsolidation<dim>::serialize(Checkpoint<dim> &checkpoint)
+  {
+    checkpoint.records("check/consolidation checks", checks);
+  }
+
   template class OneDimensionalConsolidation<2>;
   template class OneDimensionalConsolidation<3>;
 

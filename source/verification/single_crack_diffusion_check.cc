@@ -133,6 +133,13 @@ namespace hfpd
     out.get_stream().unsetf(std::ios_base::floatfield);
   }
 
+  template <int dim>
+  void
+  SingleCrackDiffusionCheck<dim>::serialize(Checkpoint<dim> &checkpoint)
+  {
+    checkpoint.records("check/diffusion comparisons", comparisons);
+  }
+
   template class SingleCrackDiffusionCheck<2>;
   template class SingleCrackDiffusionCheck<3>;
 

@@ -359,6 +359,20 @@ namespace hfpd
     out.get_stream().unsetf(std::ios_base::floatfield);
   }
 
+  template <int dim>
+  void
+  SneddonOpening<dim>::serialize(Checkpoint<dim> &checkpoint)
+  {
+    checkpoint.records("check/Sneddon checks", checks);
+    checkpoint.value("check/initiation time", initiation_time);
+    checkpoint.value("check/initiation pressure", initiation_pressure);
+    checkpoint.value("check/initiation resolution", initiation_resolution);
+    checkpoint.value("check/propagation time", propagation_time);
+    checkpoint.value("check/propagation pressure", propagation_pressure);
+    checkpoint.value("check/tip min", tip_min);
+    checkpoint.value("check/tip max", tip_max);
+  }
+
   template class SneddonOpening<2>;
   template class SneddonOpening<3>;
 

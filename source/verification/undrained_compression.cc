@@ -137,6 +137,33 @@ namespace hfpd
         out.get_stream().unsetf(std::ios_base::floatfield);
       }
 
+      /// Each check as its time, extremes, point count and ratios.
+      void
+      serialize(Checkpoint<dim> &checkpoint) override
+      {
+        std::vector<double> flat;
+        for (const auto &c : checks)
+          {
+            flat.insert(flat.end(),
+                        {c.time, c.min, c.max, double(c.ratios.size())});
+            flat.insert(flat.end(), c.ratios.begin(), c.ratios.end());
+          }
+        checkpoint.values("check/undrained checks", flat);
+        if (checkpoint.saving())
+          return;
+        checks.clear();
+        for (std::size_t k = 0; k < flat.size();)
+          {
+            const auto n = std::size_t(flat[k + 3]);
+            checks.push_back({flat[k],
+                              std::vector<double>(flat.begin() + k + 4,
+                                                  flat.begin() + k + 4 + n),
+                              flat[k + 1],
+                              flat[k + 2]});
+            k += 4 + n;
+          }
+      }
+
     private:
       struct Check
       {

@@ -67,6 +67,10 @@ namespace hfpd
       double                                  pressure_change     = 0;
     };
 
+    /// Write or read the previous step's u and p (the extrapolation's).
+    void
+    serialize(Checkpoint<dim> &checkpoint);
+
     /// Steps 1 and 2 from @p time to @p time + @p dt. Throws NumericalError
     /// (from either solver, or a fixed-stress iteration that does not
     /// converge); the driver adds the step and the time.

@@ -35,6 +35,25 @@ namespace hfpd
     void
     print(ConditionalOStream &out, const bool with_iterations) const;
 
+    /// Write or read what has been recorded (a Checkpoint).
+    template <class Checkpoint>
+    void
+    serialize(Checkpoint &checkpoint)
+    {
+      checkpoint.records("fluid driven/history samples", samples);
+      std::vector<Row> rows = {first, last, peak, breakdown};
+      checkpoint.records("fluid driven/history rows", rows);
+      first     = rows.at(0);
+      last      = rows.at(1);
+      peak      = rows.at(2);
+      breakdown = rows.at(3);
+      checkpoint.value("fluid driven/history broken", broken);
+      checkpoint.value("fluid driven/history steps", n_steps);
+      checkpoint.value("fluid driven/history max iterations", max_iterations);
+      checkpoint.value("fluid driven/history iterations", total_iterations);
+      checkpoint.value("fluid driven/history worst balance", worst_balance);
+    }
+
   private:
     double           x0, dx;
     std::vector<Row> samples; // at the sample times

@@ -26,6 +26,7 @@
 
 #include <hfpd/coupling/damage_permeability_coupling.h>
 #include <hfpd/linear_algebra/hanging_node_condensation.h>
+#include <hfpd/output/checkpoint.h>
 #include <hfpd/parameters.h>
 #include <hfpd/point_evaluator.h>
 #include <hfpd/scene.h>
@@ -117,6 +118,10 @@ namespace hfpd
     {
       return dofs;
     }
+
+    /// Write or read the pressure of the last step and of the one before.
+    void
+    serialize(Checkpoint<dim> &checkpoint);
 
     /// Ghosted pressure at the last completed step.
     const TrilinosWrappers::MPI::Vector &

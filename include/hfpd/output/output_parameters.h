@@ -19,6 +19,19 @@ namespace hfpd
     quiet
   };
 
+  /// When a run writes a checkpoint ('Output/Checkpoint interval'):
+  /// every @p steps steps, or once @p seconds of wall time have passed
+  /// since the last (both 0: never).
+  struct CheckpointInterval
+  {
+    unsigned int steps   = 0;
+    double       seconds = 0;
+
+    /// "none", "N steps" or "T s"; throws InputError naming the entry.
+    static CheckpointInterval
+    parse(const std::string &text);
+  };
+
   struct OutputParameters
   {
     ScreenOutput        screen    = ScreenOutput::progress;
@@ -28,6 +41,7 @@ namespace hfpd
     std::string         probe_points;
     std::string         sample_lines;
     std::vector<double> sample_times;
+    std::string         checkpoint_interval = "none";
 
     void
     add_parameters(ParameterHandler &prm);

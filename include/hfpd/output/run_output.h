@@ -8,6 +8,7 @@
 
 #include <deal.II/base/parameter_handler.h>
 
+#include <hfpd/output/checkpoint.h>
 #include <hfpd/output/csv_file.h>
 #include <hfpd/point_evaluator.h>
 #include <hfpd/scene_fields.h>
@@ -62,6 +63,13 @@ namespace hfpd
     void
     record_samples(const TimeGrid &time);
 
+    /// Write or read the cumulative volumes, the VTU records and the
+    /// CSV files' lengths. Read before open(), which then cuts each CSV
+    /// file to its length at the checkpoint and appends: a resumed run's
+    /// rows follow the checkpoint's without a gap or a repeat.
+    void
+    serialize(Checkpoint<dim> &checkpoint);
+
     /// The mesh fields (and the PD nodes) for ParaView at @p time.
     void
     write_vtu(const double time);
@@ -98,6 +106,9 @@ namespace hfpd
     double injected = 0, boundary_inflow = 0, stored = 0,
            stabilisation      = 0; // cumulative
     double last_balance_error = 0;
+    /// The CSV files' lengths at the checkpoint resumed from (statistics,
+    /// probes, verification), empty in a run from t = 0.
+    std::vector<double> resume_sizes;
   };
 } // namespace hfpd
 

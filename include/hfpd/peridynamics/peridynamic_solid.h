@@ -11,6 +11,7 @@
 #include <deal.II/lac/trilinos_vector.h>
 #include <deal.II/particles/particle_handler.h>
 
+#include <hfpd/output/checkpoint.h>
 #include <hfpd/peridynamics/bond_families.h>
 #include <hfpd/peridynamics/halo_exchange.h>
 #include <hfpd/peridynamics/node_halo.h>
@@ -116,6 +117,11 @@ namespace hfpd
     {
       return scene;
     }
+
+    /// Write or read the broken bonds (by their ends' positions); loading
+    /// also updates the damage. Collective.
+    void
+    serialize(Checkpoint<dim> &checkpoint);
 
     /// Nodal damage phi_i = 1 - sum_j w V_j mu_ij / sum_j w V_j (Eq. 1.13.4)
     /// with the Gaussian influence function w = exp(-|xi|^2/delta^2).

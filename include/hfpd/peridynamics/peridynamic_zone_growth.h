@@ -38,6 +38,11 @@ namespace hfpd
     types::global_dof_index
     grow(const std::vector<double> &u, const unsigned int step, const double t);
 
+    /// Grow the zone by @p boxes (grown_boxes() of a checkpointed run):
+    /// the zone is the one that run had. Collective.
+    types::global_dof_index
+    restore(const std::vector<Box> &boxes);
+
     /// The boxes the zone has grown by, in the order they were added.
     const std::vector<Box> &
     grown_boxes() const
@@ -46,6 +51,11 @@ namespace hfpd
     }
 
   private:
+    /// Turn PD the local nodes in the zone that are not yet; returns how
+    /// many over all ranks. Collective.
+    types::global_dof_index
+    switch_nodes();
+
     /// Whether the solid is PD at the lattice point @p p: in the scene's
     /// zone or a grown box.
     bool

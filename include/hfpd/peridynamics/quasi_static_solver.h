@@ -6,6 +6,7 @@
 #include <deal.II/base/timer.h>
 #include <deal.II/lac/trilinos_vector.h>
 
+#include <hfpd/output/checkpoint.h>
 #include <hfpd/parameters.h>
 #include <hfpd/peridynamics/osb_force_state.h>
 #include <hfpd/peridynamics/peridynamic_solid.h>
@@ -313,6 +314,13 @@ namespace hfpd
     {
       return tangent_revision_count;
     }
+
+    /// Write or read the solid's state (with the bonds of its
+    /// PeridynamicSolid): the PD zone, the displacement, the rigid plate.
+    /// Loading rebuilds what follows from it (damage, detached nodes,
+    /// forces), as after a breaking round. Collective.
+    void
+    serialize(Checkpoint<dim> &checkpoint);
 
     /// Time the solid's parts in @p timer's sections "solid: ..."; the
     /// coupled schemes time theirs in the same timer().

@@ -9,6 +9,7 @@
 
 #include <deal.II/base/conditional_ostream.h>
 
+#include <hfpd/output/checkpoint.h>
 #include <hfpd/parameters.h>
 #include <hfpd/plugin_registry.h>
 #include <hfpd/scene.h>
@@ -130,6 +131,14 @@ namespace hfpd
     /// Printed at the end of the run.
     virtual void
     print_summary(ConditionalOStream &) const
+    {}
+
+    /// Write or read what the kind keeps across steps (its coupling's
+    /// previous step, its history for the summary), after setup(). What
+    /// the driver owns (the flow, the solid, the output) it serializes
+    /// itself.
+    virtual void
+    serialize(Checkpoint<dim> &)
     {}
 
     using Registry = PluginRegistry<SceneKind<dim>, const Parameters &>;

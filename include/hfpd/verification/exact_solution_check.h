@@ -9,6 +9,7 @@
 
 #include <deal.II/base/conditional_ostream.h>
 
+#include <hfpd/output/checkpoint.h>
 #include <hfpd/output/csv_file.h>
 #include <hfpd/parameters.h>
 #include <hfpd/plugin_registry.h>
@@ -50,6 +51,12 @@ namespace hfpd
     /// Optional comparisons are closed here (the end of the run).
     virtual void
     print_summary(ConditionalOStream &out) const = 0;
+
+    /// Write or read what the summary needs of the steps so far, after
+    /// setup().
+    virtual void
+    serialize(Checkpoint<dim> &)
+    {}
 
     using Registry = PluginRegistry<ExactSolutionCheck<dim>,
                                     const Scene<dim> &,

@@ -83,6 +83,9 @@ namespace hfpd
     void
     print_summary(ConditionalOStream &out) const override;
 
+    void
+    serialize(Checkpoint<dim> &checkpoint) override;
+
     /// a = 1/(lambda + 2 mu), the drained constrained compressibility
     /// [1/Pa].
     double

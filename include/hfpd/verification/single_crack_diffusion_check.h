@@ -35,6 +35,9 @@ namespace hfpd
     void
     print_summary(ConditionalOStream &out) const override;
 
+    void
+    serialize(Checkpoint<dim> &checkpoint) override;
+
   private:
     struct Comparison
     {

@@ -70,6 +70,9 @@ namespace hfpd
     void
     print_summary(ConditionalOStream &out) const override;
 
+    void
+    serialize(Checkpoint<dim> &checkpoint) override;
+
     /// The load the check reports at time @p t: the crack pressure, or the
     /// remote stress of a dry crack ('Verification/Remote stress').
     double

@@ -1,0 +1,356 @@
+#include <deal.II/dofs/dof_tools.h>
+#include <deal.II/fe/mapping_q1.h>
+
+#include <hfpd/errors.h>
+#include <hfpd/output/checkpoint.h>
+
+#include <algorithm>
+#include <boost/archive/binary_iarchive.hpp>
+#include <boost/archive/binary_oarchive.hpp>
+#include <boost/serialization/map.hpp>
+#include <boost/serialization/string.hpp>
+#include <boost/serialization/vector.hpp>
+#include <cerrno>
+#include <cmath>
+#include <fcntl.h>
+#include <filesystem>
+#include <fstream>
+#include <numeric>
+#include <sstream>
+#include <unistd.h>
+
+namespace hfpd
+{
+  namespace
+  {
+    // Changes whenever what a checkpoint holds changes: an older one is
+    // refused rather than misread.
+    const std::string  magic   = "hfpd checkpoint";
+    constexpr unsigned version = 1;
+
+    // Sorts blocks of @p width keys of @p keys (with their @p values of
+    // @p n_values each) and returns them.
+    void
+    sort_blocks(std::vector<std::int64_t> &keys,
+                const unsigned int         width,
+                std::vector<double>       *values,
+                const unsigned int         n_values)
+    {
+      std::vector<std::size_t> order(keys.size() / width);
+      std::iota(order.begin(), order.end(), 0);
+      std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+        return std::lexicographical_compare(keys.begin() + a * width,
+                                            keys.begin() + (a + 1) * width,
+                                            keys.begin() + b * width,
+                                            keys.begin() + (b + 1) * width);
+      });
+      std::vector<std::int64_t> sorted_keys;
+      std::vector<double>       sorted_values;
+      sorted_keys.reserve(keys.size());
+      for (const auto k : order)
+        {
+          sorted_keys.insert(sorted_keys.end(),
+                             keys.begin() + k * width,
+                             keys.begin() + (k + 1) * width);
+          if (values)
+            sorted_values.insert(sorted_values.end(),
+                                 values->begin() + k * n_values,
+                                 values->begin() + (k + 1) * n_values);
+        }
+      keys.swap(sorted_keys);
+      if (values)
+        values->swap(sorted_values);
+    }
+
+    // The index of the block @p wanted (of keys.size()/width sorted
+    // blocks), or -1.
+    long
+    find_block(const std::vector<std::int64_t> &keys,
+               const unsigned int               width,
+               const std::int64_t              *wanted)
+    {
+      long low = 0, high = long(keys.size() / width);
+      while (low < high)
+        {
+          const long mid = (low + high) / 2;
+          const auto cmp =
+            std::lexicographical_compare(keys.begin() + mid * width,
+                                         keys.begin() + (mid + 1) * width,
+                                         wanted,
+                                         wanted + width);
+          if (cmp)
+            low = mid + 1;
+          else
+            high = mid;
+        }
+      if (low < long(keys.size() / width) &&
+          std::equal(wanted, wanted + width, keys.begin() + low * width))
+        return low;
+      return -1;
+    }
+
+    void
+    write_all(const int fd, const std::string &bytes, const std::string &path)
+    {
+      std::size_t done = 0;
+      while (done < bytes.size())
+        {
+          const ssize_t n =
+            ::write(fd, bytes.data() + done, bytes.size() - done);
+          if (n < 0 && errno == EINTR)
+            continue;
+          if (n <= 0)
+            throw NumericalError("cannot write the checkpoint '" + path +
+                                 "': " + std::strerror(errno) +
+                                 "; the previous checkpoint is kept.");
+          done += n;
+        }
+    }
+  } // namespace
+
+  template <int dim>
+  Checkpoint<dim>::Checkpoint(const DoFHandler<dim> &node_dofs,
+                              const Point<dim>      &lower_left,
+                              const double           dx,
+                              const MPI_Comm         comm)
+    : dofs(node_dofs)
+    , origin(lower_left)
+    , quantum(dx / 1024)
+    , comm(comm)
+    , is_saving(true)
+  {}
+
+  template <int dim>
+  Checkpoint<dim>::Checkpoint(const DoFHandler<dim> &node_dofs,
+                              const Point<dim>      &lower_left,
+                              const double           dx,
+                              const MPI_Comm         comm,
+                              const std::string     &path)
+    : Checkpoint(node_dofs, lower_left, dx, comm)
+  {
+    is_saving = false;
+    std::ifstream file(path, std::ios::binary);
+    if (!file)
+      throw InputError("cannot read the checkpoint '" + path + "'.");
+    try
+      {
+        boost::archive::binary_iarchive in(file);
+        std::string                     m;
+        unsigned int                    v = 0, d = 0;
+        in >> m >> v >> d;
+        if (m != magic || v != version || d != dim)
+          throw InputError("'" + path + "' is not a checkpoint of a " +
+                           std::to_string(dim) + "D run of this hfpd (format " +
+                           std::to_string(version) + ").");
+        in >> numbers >> words >> nodes >> pairs;
+      }
+    catch (const boost::archive::archive_exception &e)
+      {
+        throw InputError("the checkpoint '" + path +
+                         "' cannot be read: " + e.what() + ".");
+      }
+  }
+
+  template <int dim>
+  typename Checkpoint<dim>::Key
+  Checkpoint<dim>::key(const Point<dim> &p) const
+  {
+    Key k;
+    for (unsigned int d = 0; d < dim; ++d)
+      k[d] = std::llround((p[d] - origin[d]) / quantum);
+    return k;
+  }
+
+  template <int dim>
+  void
+  Checkpoint<dim>::values(const std::string &name, std::vector<double> &v)
+  {
+    if (is_saving)
+      numbers[name] = v;
+    else if (const auto it = numbers.find(name); it != numbers.end())
+      v = it->second;
+    else
+      throw InputError("the checkpoint has no '" + name + "'.");
+  }
+
+  template <int dim>
+  void
+  Checkpoint<dim>::texts(const std::string &name, std::vector<std::string> &v)
+  {
+    if (is_saving)
+      words[name] = v;
+    else if (const auto it = words.find(name); it != words.end())
+      v = it->second;
+    else
+      throw InputError("the checkpoint has no '" + name + "'.");
+  }
+
+  template <int dim>
+  void
+  Checkpoint<dim>::node_field(const std::string             &name,
+                              const std::vector<Point<dim>> &points,
+                              const unsigned int             n_components,
+                              std::vector<double>           &v)
+  {
+    if (is_saving)
+      {
+        std::vector<std::int64_t> keys;
+        for (const auto &p : points)
+          for (const auto k : key(p))
+            keys.push_back(k);
+        const auto all_keys   = Utilities::MPI::gather(comm, keys, 0);
+        const auto all_values = Utilities::MPI::gather(comm, v, 0);
+        NodeData   data;
+        data.n_components = n_components;
+        for (unsigned int r = 0; r < all_keys.size(); ++r)
+          {
+            data.keys.insert(data.keys.end(),
+                             all_keys[r].begin(),
+                             all_keys[r].end());
+            data.values.insert(data.values.end(),
+                               all_values[r].begin(),
+                               all_values[r].end());
+          }
+        sort_blocks(data.keys, dim, &data.values, n_components);
+        nodes[name] = std::move(data);
+        return;
+      }
+    const auto it = nodes.find(name);
+    if (it == nodes.end() || it->second.n_components != n_components)
+      throw InputError("the checkpoint has no field '" + name + "' of " +
+                       std::to_string(n_components) + " components.");
+    const auto &data = it->second;
+    v.resize(n_components * points.size());
+    for (std::size_t i = 0; i < points.size(); ++i)
+      {
+        const Key  k     = key(points[i]);
+        const long block = find_block(data.keys, dim, k.data());
+        if (block < 0)
+          {
+            std::ostringstream s;
+            s << "the checkpoint has no node at (" << points[i] << ") for '"
+              << name << "': it was written for another mesh.";
+            throw InputError(s.str());
+          }
+        for (unsigned int c = 0; c < n_components; ++c)
+          v[n_components * i + c] = data.values[n_components * block + c];
+      }
+  }
+
+  template <int dim>
+  void
+  Checkpoint<dim>::node_field(const std::string             &name,
+                              TrilinosWrappers::MPI::Vector &v)
+  {
+    if (dof_points.empty())
+      DoFTools::map_dofs_to_support_points(MappingQ1<dim>(), dofs, dof_points);
+    const IndexSet                       owned = v.locally_owned_elements();
+    std::vector<Point<dim>>              points;
+    std::vector<types::global_dof_index> indices;
+    for (const auto i : owned)
+      {
+        indices.push_back(i);
+        points.push_back(dof_points.at(i));
+      }
+    std::vector<double> values;
+    if (is_saving)
+      for (const auto i : indices)
+        values.push_back(v[i]);
+    node_field(name, points, 1, values);
+    if (is_saving)
+      return;
+    TrilinosWrappers::MPI::Vector filled(owned, comm);
+    for (std::size_t k = 0; k < indices.size(); ++k)
+      filled[indices[k]] = values[k];
+    filled.compress(VectorOperation::insert);
+    v = filled;
+  }
+
+  template <int dim>
+  void
+  Checkpoint<dim>::node_pairs(
+    const std::string                              &name,
+    std::vector<std::pair<Point<dim>, Point<dim>>> &given)
+  {
+    if (!is_saving)
+      {
+        if (pairs.find(name) == pairs.end())
+          throw InputError("the checkpoint has no '" + name + "'.");
+        return;
+      }
+    std::vector<std::int64_t> keys;
+    for (const auto &[a, b] : given)
+      for (const auto &p : {a, b})
+        for (const auto k : key(p))
+          keys.push_back(k);
+    std::vector<std::int64_t> all;
+    for (const auto &part : Utilities::MPI::gather(comm, keys, 0))
+      all.insert(all.end(), part.begin(), part.end());
+    sort_blocks(all, 2 * dim, nullptr, 0);
+    pairs[name] = std::move(all);
+  }
+
+  template <int dim>
+  bool
+  Checkpoint<dim>::contains(const std::string &name,
+                            const Point<dim>  &a,
+                            const Point<dim>  &b) const
+  {
+    std::array<std::int64_t, 2 * dim> wanted;
+    const Key                         ka = key(a), kb = key(b);
+    std::copy(ka.begin(), ka.end(), wanted.begin());
+    std::copy(kb.begin(), kb.end(), wanted.begin() + dim);
+    return find_block(pairs.at(name), 2 * dim, wanted.data()) >= 0;
+  }
+
+  template <int dim>
+  void
+  Checkpoint<dim>::write(const std::string &path) const
+  {
+    std::string failure;
+    if (Utilities::MPI::this_mpi_process(comm) == 0)
+      try
+        {
+          std::ostringstream bytes(std::ios::binary);
+          {
+            boost::archive::binary_oarchive out(bytes);
+            const unsigned int              v = version, d = dim;
+            out << magic << v << d << numbers << words << nodes << pairs;
+          }
+          // A kill at any moment leaves either the old checkpoint or the
+          // new one, each complete: the rename is atomic, and the data are
+          // on disk before it.
+          const std::string temporary = path + ".partial";
+          const int         fd =
+            ::open(temporary.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+          if (fd < 0)
+            throw NumericalError("cannot write the checkpoint '" + temporary +
+                                 "': " + std::strerror(errno) + ".");
+          write_all(fd, bytes.str(), temporary);
+          const bool synced = ::fsync(fd) == 0;
+          ::close(fd);
+          if (!synced || std::rename(temporary.c_str(), path.c_str()) != 0)
+            throw NumericalError("cannot complete the checkpoint '" + path +
+                                 "': " + std::strerror(errno) +
+                                 "; the previous checkpoint is kept.");
+          const auto folder = std::filesystem::path(path).parent_path();
+          const int  dir    = ::open(folder.empty() ? "." : folder.c_str(),
+                                 O_RDONLY | O_DIRECTORY);
+          if (dir >= 0)
+            {
+              ::fsync(dir);
+              ::close(dir);
+            }
+        }
+      catch (const NumericalError &e)
+        {
+          failure = e.what();
+        }
+    failure = Utilities::MPI::broadcast(comm, failure, 0);
+    if (!failure.empty())
+      throw NumericalError(failure);
+  }
+
+  template class Checkpoint<2>;
+  template class Checkpoint<3>;
+} // namespace hfpd
