@@ -2,7 +2,8 @@
 # check the result (cmake -P; the variables come from CMakeLists.txt here).
 # NAME.args: lines 'scene PATH' (relative to the source tree), 'set
 # OVERRIDE' (one per --set, in order), 'exit CODE' and optionally 'ranks N'
-# (run by mpirun) and 'filter REGEX' (what matches is replaced by
+# (run by mpirun), 'option WORD' (a further argument, such as --resume) and
+# 'filter REGEX' (what matches is replaced by
 # <filtered> before the comparison: a number that belongs to the machine,
 # not to the scene); '#' starts a comment.
 cmake_policy(SET CMP0057 NEW) # if(IN_LIST)
@@ -28,6 +29,8 @@ foreach(_line ${_lines})
     set(_ranks ${CMAKE_MATCH_1})
   elseif(_line MATCHES "^filter (.*)$")
     list(APPEND _filters "${CMAKE_MATCH_1}")
+  elseif(_line MATCHES "^option (.*)$")
+    list(APPEND _command "${CMAKE_MATCH_1}")
   endif()
 endforeach()
 if(_ranks GREATER 1)

@@ -22,3 +22,21 @@ add_test(NAME scripts/stop_signal
     ${CMAKE_SOURCE_DIR} $<TARGET_FILE:hfpd>
     ${CMAKE_CURRENT_BINARY_DIR}/stop_signal ${DEAL_II_MPIEXEC})
 set_tests_properties(scripts/stop_signal PROPERTIES TIMEOUT 300 PROCESSORS 2)
+
+# Checkpoint and resume: every scene kind killed and resumed repeats its
+# uninterrupted run (bitwise where that run repeats itself), a checkpoint
+# resumes on another rank count, a changed scene is refused.
+add_test(NAME scripts/restart
+  COMMAND ${HFPD_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/restart.py
+    ${CMAKE_SOURCE_DIR} $<TARGET_FILE:hfpd>
+    ${CMAKE_CURRENT_BINARY_DIR}/restart ${DEAL_II_MPIEXEC})
+set_tests_properties(scripts/restart PROPERTIES TIMEOUT 900 PROCESSORS 2)
+
+# 20 SIGKILLs at random moments, on 1 and on 2 ranks: the CSV files stay
+# whole and the run always resumes to the uninterrupted result.
+add_test(NAME scripts/restart_kill_loop
+  COMMAND ${HFPD_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/restart_kill_loop.py
+    ${CMAKE_SOURCE_DIR} $<TARGET_FILE:hfpd>
+    ${CMAKE_CURRENT_BINARY_DIR}/restart_kill_loop ${DEAL_II_MPIEXEC})
+set_tests_properties(scripts/restart_kill_loop PROPERTIES TIMEOUT 600
+  PROCESSORS 2)

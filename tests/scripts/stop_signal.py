@@ -10,7 +10,9 @@ says so, the summary printed, a statistics.csv whose every row is whole
 the end. The same with SIGINT; then on 2 ranks with SIGTERM sent to both
 ranks' processes (as a batch system does; Open MPI's mpirun kills its
 ranks 1 s after passing a signal on), where both must stop after the same
-step (mpirun's own exit code is not hfpd's).
+step (mpirun's own exit code is not hfpd's). Each stop writes a
+checkpoint: --resume then runs on to the end, every step once in
+statistics.csv.
 """
 import csv
 import os
@@ -91,7 +93,21 @@ def run(name, ranks, sig):
         print(f"{name}: exit code {process.returncode}\nstdout:\n{stdout}\n"
               f"stderr:\n{stderr}")
     said = stopped[0].split(" (t =")[0] if stopped else "(nothing)"
-    print(f"{name}: {said}; statistics.csv whole, {'5 to 39' if 5 <= steps < 40 else steps} steps")
+    if stopped and "checkpoint written" not in stopped[0]:
+        failures.append(f"{name}: no checkpoint written")
+    print(f"{name}: {said}, checkpoint written; statistics.csv whole, "
+          f"{'5 to 39' if 5 <= steps < 40 else steps} steps")
+    # The checkpoint continues the run to its end, each step once.
+    resumed = subprocess.run(command + ["--resume"], cwd=directory,
+                             capture_output=True, text=True, timeout=120)
+    with open(statistics) as f:
+        rows = list(csv.reader(f))[1:]
+    numbers = [int(float(r[0])) for r in rows]
+    if resumed.returncode != 0 or numbers != list(range(1, 41)):
+        failures.append(f"{name}: resumed with exit {resumed.returncode}, "
+                        f"steps {numbers}\n{resumed.stderr}")
+    print(f"{name}: --resume: exit {resumed.returncode}, steps 1 to "
+          f"{numbers[-1] if numbers else '-'} each once")
 
 
 run("sigterm_one_rank", 1, signal.SIGTERM)
