@@ -91,7 +91,10 @@ main(int argc, char **argv)
         overrides.emplace_back(argv[++i]);
       else if (word.rfind("--set=", 0) == 0)
         overrides.emplace_back(word.substr(6));
-      else if (argument.empty() && word != "--set")
+      else if (word.rfind("--", 0) == 0 && word != "--help" &&
+               word != "--print-parameters")
+        command_line_ok = false; // an unknown option, not a scene
+      else if (argument.empty())
         argument = word;
       else
         command_line_ok = false;

@@ -18,7 +18,9 @@ may differ from the uninterrupted 1-rank run's by at most 10 times (plus
 1e-12) the largest difference between uninterrupted 1- and 2-rank runs:
 the solvers' tolerance, not more. Last, a resume whose scene changed in
 an entry that matters is refused (exit 2) and leaves the files alone,
-and one with a changed 'Output/Output interval' is accepted.
+one with a changed 'Output/Output interval' is accepted, and a run whose
+'Time/End time' is moved later on --resume goes on to the longer run's
+results.
 """
 import csv
 import os
@@ -248,6 +250,21 @@ print(f"  Output interval changed: exit {rc}, "
       f"{'accepted, the same results' if accepted else 'NOT accepted'}")
 if not accepted:
     failures.append(f"changed output interval: exit {rc}\n{stdout}\n{err}")
+
+# A run to 0.06 s whose end is moved to 0.08 s on --resume: it goes on from
+# its last checkpoint (at its end) to the uninterrupted run's results.
+out = directory("fluid_driven_small_extended")
+run("fluid_driven_small", out, 1, "5 steps", ["--set", "Time/End time = 0.06"])
+rc, stdout, err = run("fluid_driven_small", out, 1, "5 steps", ["--resume"])
+ref = os.path.join(work, "fluid_driven_small_1_uninterrupted")
+diff = column_differences(ref, out)
+scale = column_scales(ref)
+extended = (rc == 0 and diff is not None and
+            all(diff[h] <= 1e-9 * scale[h] for h in diff))
+print(f"  End time 0.06 s, then 0.08 s on --resume: exit {rc}, "
+      f"{'the uninterrupted results (to 1e-9 of each column)' if extended else 'DIFFERENT'}")
+if not extended:
+    failures.append(f"extended end time: exit {rc}, {diff}\n{stdout}\n{err}")
 
 if failures:
     sys.exit("FAILED:\n" + "\n".join(failures))
