@@ -3,6 +3,7 @@
 #define hfpd_point_locator_h
 
 #include <deal.II/dofs/dof_handler.h>
+#include <deal.II/grid/grid_tools_cache.h>
 
 #include <optional>
 #include <utility>
@@ -16,11 +17,17 @@ namespace hfpd
   /// vertex) the one with the smallest CellId is chosen: every rank that
   /// owns one of them sees all of them (as owned or ghost cells), so exactly
   /// one rank answers and a point on a partition boundary is not counted
-  /// twice.
+  /// twice. @p cache (of the DoFHandler's triangulation) finds the cell
+  /// from the nearest vertex (an R-tree) instead of a search of the whole
+  /// mesh per point; @p hint, the cell of the last point found, speeds up
+  /// the search for points near each other.
   template <int dim>
   std::optional<
     std::pair<typename DoFHandler<dim>::active_cell_iterator, Point<dim>>>
-  locate_in_owned_cell(const DoFHandler<dim> &dofs, const Point<dim> &p);
+  locate_in_owned_cell(const DoFHandler<dim>                             &dofs,
+                       const GridTools::Cache<dim>                       &cache,
+                       const Point<dim>                                  &p,
+                       typename Triangulation<dim>::active_cell_iterator &hint);
 } // namespace hfpd
 
 #endif

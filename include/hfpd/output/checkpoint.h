@@ -70,7 +70,7 @@ namespace hfpd
     void
     value(const std::string &name, T &v)
     {
-      static_assert(std::is_arithmetic_v<T> || std::is_enum_v<T>);
+      static_assert(std::is_arithmetic_v<T>);
       std::vector<double> stored(1, double(v));
       values(name, stored);
       if (!is_saving)
@@ -100,7 +100,8 @@ namespace hfpd
       if (!is_saving)
         {
           v.resize(bytes.at(0).size() / sizeof(Record));
-          std::memcpy(v.data(), bytes[0].data(), bytes[0].size());
+          if (!v.empty())
+            std::memcpy(v.data(), bytes[0].data(), bytes[0].size());
         }
     }
 
