@@ -323,14 +323,10 @@ namespace hfpd
   void
   FlowSolidCoupling<dim>::serialize(Checkpoint<dim> &checkpoint)
   {
-    const auto                   &nodes = solid.peridynamic_solid();
-    const std::vector<Point<dim>> owned(nodes.position.begin(),
-                                        nodes.position.begin() +
-                                          nodes.n_owned_nodes());
-    std::vector<double>           values(u_previous.begin(),
-                               u_previous.begin() + dim * owned.size());
-    checkpoint.node_field("coupling/previous displacement", owned, dim, values);
-    std::copy(values.begin(), values.end(), u_previous.begin());
+    solid.peridynamic_solid().serialize_owned(checkpoint,
+                                              "coupling/previous displacement",
+                                              dim,
+                                              u_previous);
     bool has_pressure = p_previous.size() > 0;
     checkpoint.value("coupling/has previous pressure", has_pressure);
     if (has_pressure)

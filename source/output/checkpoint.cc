@@ -162,12 +162,15 @@ namespace hfpd
   }
 
   template <int dim>
+  template <typename T>
   void
-  Checkpoint<dim>::values(const std::string &name, std::vector<double> &v)
+  Checkpoint<dim>::exchange(std::map<std::string, T> &stored,
+                            const std::string        &name,
+                            T                        &v) const
   {
     if (is_saving)
-      numbers[name] = v;
-    else if (const auto it = numbers.find(name); it != numbers.end())
+      stored[name] = v;
+    else if (const auto it = stored.find(name); it != stored.end())
       v = it->second;
     else
       throw InputError("the checkpoint has no '" + name + "'.");
@@ -175,14 +178,16 @@ namespace hfpd
 
   template <int dim>
   void
+  Checkpoint<dim>::values(const std::string &name, std::vector<double> &v)
+  {
+    exchange(numbers, name, v);
+  }
+
+  template <int dim>
+  void
   Checkpoint<dim>::texts(const std::string &name, std::vector<std::string> &v)
   {
-    if (is_saving)
-      words[name] = v;
-    else if (const auto it = words.find(name); it != words.end())
-      v = it->second;
-    else
-      throw InputError("the checkpoint has no '" + name + "'.");
+    exchange(words, name, v);
   }
 
   template <int dim>

@@ -309,6 +309,21 @@ namespace hfpd
 
   template <int dim>
   void
+  PeridynamicSolid<dim>::serialize_owned(Checkpoint<dim>     &checkpoint,
+                                         const std::string   &name,
+                                         const unsigned int   n_components,
+                                         std::vector<double> &values) const
+  {
+    const std::vector<Point<dim>> owned(position.begin(),
+                                        position.begin() + n_owned_nodes());
+    std::vector<double>           part(values.begin(),
+                             values.begin() + n_components * owned.size());
+    checkpoint.node_field(name, owned, n_components, part);
+    std::copy(part.begin(), part.end(), values.begin());
+  }
+
+  template <int dim>
+  void
   PeridynamicSolid<dim>::update_damage()
   {
     const std::size_t n_owned = n_owned_nodes();

@@ -531,15 +531,8 @@ namespace hfpd
             forces.update_peridynamic_nodes();
           }
       }
-    const std::vector<Point<dim>> owned(solid.position.begin(),
-                                        solid.position.begin() +
-                                          solid.n_owned_nodes());
-    std::vector<double> values(u.begin(), u.begin() + dim * owned.size());
-    checkpoint.node_field("solid/displacement", owned, dim, values);
-    std::copy(values.begin(), values.end(), u.begin());
-    values.assign(pore_pressure.begin(), pore_pressure.begin() + owned.size());
-    checkpoint.node_field("solid/pore pressure", owned, 1, values);
-    std::copy(values.begin(), values.end(), pore_pressure.begin());
+    solid.serialize_owned(checkpoint, "solid/displacement", dim, u);
+    solid.serialize_owned(checkpoint, "solid/pore pressure", 1, pore_pressure);
     std::vector<BiotCoefficients> coefficients{biot};
     checkpoint.records("solid/Biot coefficients", coefficients);
     biot         = coefficients.at(0);

@@ -136,6 +136,13 @@ namespace hfpd
     key(const Point<dim> &p) const;
 
   private:
+    /// Store @p v under @p name in @p stored, or read it from there.
+    template <typename T>
+    void
+    exchange(std::map<std::string, T> &stored,
+             const std::string        &name,
+             T                        &v) const;
+
     struct NodeData
     {
       unsigned int              n_components = 0;

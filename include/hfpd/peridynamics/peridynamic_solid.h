@@ -123,6 +123,14 @@ namespace hfpd
     void
     serialize(Checkpoint<dim> &checkpoint);
 
+    /// Write or read the owned nodes' part of @p values (@p n_components
+    /// per local node) under @p name; the halo's part is left as it is.
+    void
+    serialize_owned(Checkpoint<dim>     &checkpoint,
+                    const std::string   &name,
+                    const unsigned int   n_components,
+                    std::vector<double> &values) const;
+
     /// Nodal damage phi_i = 1 - sum_j w V_j mu_ij / sum_j w V_j (Eq. 1.13.4)
     /// with the Gaussian influence function w = exp(-|xi|^2/delta^2).
     void
