@@ -3,7 +3,8 @@
 
     restart.py SOURCE_DIR HFPD WORK_DIR MPIEXEC
 
-For one small scene of every scene kind, on 1 and on 2 ranks: a run with
+For one small scene of every scene kind (and a 3D one), on 1 and on 2
+ranks: a run with
 'Output/Checkpoint interval' to its end, and the same run killed with
 SIGKILL once some rows are in statistics.csv and resumed with --resume.
 statistics.csv, probes.csv and verification.csv of the two must be the
@@ -155,7 +156,8 @@ cases = [("fluid_driven_small", "fluid driven, fixed stress", "5 steps", 17),
          ("consolidation_small_hybrid", "consolidation, hybrid solid",
           "5 steps", 12),
          ("single_crack_diffusion_small", "flow only, crack",
-          "25 steps", 60)]
+          "25 steps", 60),
+         ("flow_3d_small", "flow only, 3D, crack", "10 steps", 25)]
 
 print("same ranks: uninterrupted against killed and resumed")
 for scene, kind, interval, rows in cases:
