@@ -89,29 +89,44 @@ namespace hfpd
     const auto resume_size = [&](const unsigned int file) {
       return resume_sizes.empty() ? -1L : long(resume_sizes.at(file));
     };
-    statistics.open(output_dir + "/statistics.csv",
-                    header,
-                    root,
-                    resume_size(0));
-
-    std::string probe_header = "time";
-    for (const auto &p : fields.scene.probes)
+    // Only rank 0 opens them; a file it cannot write or resume stops
+    // every rank.
+    failure.clear();
+    try
       {
-        std::ostringstream s;
-        s << ",p(";
-        for (unsigned int d = 0; d < dim; ++d)
-          s << (d ? ";" : "") << p[d];
-        s << ")";
-        probe_header += s.str();
+        statistics.open(output_dir + "/statistics.csv",
+                        header,
+                        root,
+                        resume_size(0));
+        std::string probe_header = "time";
+        for (const auto &p : fields.scene.probes)
+          {
+            std::ostringstream s;
+            s << ",p(";
+            for (unsigned int d = 0; d < dim; ++d)
+              s << (d ? ";" : "") << p[d];
+            s << ")";
+            probe_header += s.str();
+          }
+        probes.open(output_dir + "/probes.csv",
+                    probe_header,
+                    root,
+                    resume_size(1));
+        if (with_verification)
+          verification_file.open(
+            output_dir + "/verification.csv",
+            dim == 2 ? "quantity,x,y,t,computed,reference,abs_error" :
+                       "quantity,x,y,z,t,computed,reference,abs_error",
+            root,
+            resume_size(2));
       }
-    probes.open(output_dir + "/probes.csv", probe_header, root, resume_size(1));
-    if (with_verification)
-      verification_file.open(output_dir + "/verification.csv",
-                             dim == 2 ?
-                               "quantity,x,y,t,computed,reference,abs_error" :
-                               "quantity,x,y,z,t,computed,reference,abs_error",
-                             root,
-                             resume_size(2));
+    catch (const InputError &e)
+      {
+        failure = e.what();
+      }
+    failure = Utilities::MPI::broadcast(fields.comm, failure, 0);
+    if (!failure.empty())
+      throw InputError(failure);
   }
 
   template <int dim>
