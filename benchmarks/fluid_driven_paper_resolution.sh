@@ -28,17 +28,22 @@ scene() { # name, reduction, guess, solid tolerance
   sed -e "s|set Output directory = .*|set Output directory = $out/$1|" \
       -e 's/set Output interval = 100/set Output interval = 100000/' \
       prm/natural_cracks_case1.prm
-  if [ -z "${FULL:-}" ]; then
-    end=$(awk "BEGIN { print $steps * 1e-3 }")
-    printf 'subsection Time\n  set End time = %s\nend\n' "$end"
-    printf 'subsection Output\n  set Sample times = %s\nend\n' "$end"
-  fi
   printf 'subsection Fluid driven\n  set Inner solid reduction = %s\n  set Initial guess = %s\nend\n' "$2" "$3"
-  printf 'subsection Solid\n  set Residual tolerance = %s\nend\n' "$4"
   printf 'subsection Output\n  set Timing = true\nend\n'
+  # The solid's tolerance, the end and the sample time are overrides
+  # (run()): the scene sets them already, and an entry may not be set
+  # twice in one file.
+  tolerance_of[$1]=$4
 }
+declare -A tolerance_of
 run() { # name, ranks
-  mpirun -np "$2" "$hfpd" "$out/$1.prm" > "$out/$1.log" 2>&1 || echo "$1 failed (see $out/$1.log)"
+  local sets=(--set "Solid/Residual tolerance = ${tolerance_of[$1]}")
+  if [ -z "${FULL:-}" ]; then
+    local end
+    end=$(awk "BEGIN { print $steps * 1e-3 }")
+    sets+=(--set "Time/End time = $end" --set "Output/Sample times = $end")
+  fi
+  mpirun -np "$2" "$hfpd" "$out/$1.prm" "${sets[@]}" > "$out/$1.log" 2>&1 || echo "$1 failed (see $out/$1.log)"
 }
 if [ -n "${FULL:-}" ]; then
   scene full 0.3 extrapolated 1e-6 > "$out/full.prm"
@@ -51,6 +56,7 @@ scene inexact 0.3 extrapolated 1e-8 > "$out/inexact.prm"
 scene scene 0.3 extrapolated 1e-6 > "$out/scene.prm"
 cp "$out/scene.prm" "$out/scene_1rank.prm"
 sed -i "s|$out/scene$|$out/scene_1rank|" "$out/scene_1rank.prm"
+tolerance_of[scene_1rank]=${tolerance_of[scene]}
 run exact "$ranks"
 run inexact "$ranks"
 run scene "$ranks"

@@ -34,12 +34,13 @@ for c in $cases; do
       sed -e "s|set Output directory = .*|set Output directory = $results/$name|" \
         "prm/natural_cracks_case$c.prm" > "$results/$name.prm" ;;
   esac
-  printf 'subsection Output\n  set Timing = true\nend\n' >> "$results/$name.prm"
+  # Overrides rather than appended subsections: an entry the scene sets
+  # already may not be set twice in one file.
+  sets=(--set "Output/Timing = true")
   if [ -n "${END:-}" ]; then
-    printf 'subsection Time\n  set End time = %s\nend\nsubsection Output\n  set Sample times = 0.1, %s\nend\n' \
-      "$END" "$END" >> "$results/$name.prm"
+    sets+=(--set "Time/End time = $END" --set "Output/Sample times = 0.1, $END")
   fi
-  mpirun -np "$ranks" "$hfpd" "$results/$name.prm" > "$results/$name.log" 2>&1 ||
+  mpirun -np "$ranks" "$hfpd" "$results/$name.prm" "${sets[@]}" > "$results/$name.log" 2>&1 ||
     echo "$name failed (see $results/$name.log)"
 done
 /usr/bin/python3 scripts/plot_fluid_driven.py "$results" doc/figures doc/fluid_driven_paper_table.md \
