@@ -27,10 +27,11 @@ import csv
 import os
 import re
 import shutil
-import signal
 import subprocess
 import sys
 import time
+
+from kill_job import kill_job
 
 source, hfpd, work, mpiexec = sys.argv[1:5]
 failures = []
@@ -44,12 +45,6 @@ def command(scene, out, ranks, interval, extra=()):
     c = [hfpd, scene_path(scene), "--set", "Scene/Output directory = " + out,
          "--set", "Output/Checkpoint interval = " + interval] + list(extra)
     return ([mpiexec, "-np", str(ranks)] + c) if ranks > 1 else c
-
-
-def rank_pids(out, launcher):
-    pids = subprocess.run(["pgrep", "-f", hfpd + " .*" + out],
-                          capture_output=True, text=True).stdout.split()
-    return [int(p) for p in pids if int(p) != launcher]
 
 
 def n_rows(out):
@@ -75,12 +70,7 @@ def killed_run(scene, out, ranks, interval, rows):
         time.sleep(0.002)
     if p.poll() is not None:
         return False
-    if ranks == 1:
-        p.kill()
-    else:
-        for pid in rank_pids(out, p.pid):
-            os.kill(pid, signal.SIGKILL)
-    p.wait(timeout=60)
+    kill_job(p, hfpd, out)
     return True
 
 

@@ -17,10 +17,11 @@ import csv
 import os
 import random
 import shutil
-import signal
 import subprocess
 import sys
 import time
+
+from kill_job import kill_job
 
 source, hfpd, work, mpiexec = sys.argv[1:5]
 seed = int(sys.argv[5]) if len(sys.argv) > 5 else int(time.time())
@@ -95,15 +96,7 @@ for ranks in (1, 2):
             shutil.rmtree(out, ignore_errors=True)
             continue
         k += 1
-        if ranks == 1:
-            p.kill()
-        else:
-            pids = subprocess.run(["pgrep", "-f", hfpd + " .*" + out],
-                                  capture_output=True, text=True).stdout
-            for pid in pids.split():
-                if int(pid) != p.pid:
-                    os.kill(int(pid), signal.SIGKILL)
-        p.wait(timeout=60)
+        kill_job(p, hfpd, out)
         bad = whole(out)
         if bad:
             failures.append(f"{ranks} rank(s), kill {k}: {bad} not whole")
