@@ -431,16 +431,19 @@ namespace hfpd
                                               "Output/Timing",
                                               "Output/Write VTU"};
     const auto                  now        = Parameters::entries(prm_handler);
-    std::vector<std::string>    entries;
+    std::vector<std::string>    paths, values;
     for (const auto &[path, value] : now)
-      entries.push_back(path + " = " + value);
-    checkpoint.texts("parameters", entries);
-    for (const auto &entry : entries)
       {
-        const auto split = entry.find(" = ");
-        const auto path  = entry.substr(0, split);
-        const auto value = entry.substr(split + 3);
-        const auto it    = now.find(path);
+        paths.push_back(path);
+        values.push_back(value);
+      }
+    checkpoint.texts("parameter paths", paths);
+    checkpoint.texts("parameter values", values);
+    for (std::size_t k = 0; k < paths.size(); ++k)
+      {
+        const auto &path  = paths[k];
+        const auto &value = values.at(k);
+        const auto  it    = now.find(path);
         if (!may_change.count(path) && (it == now.end() || it->second != value))
           throw InputError(
             "cannot resume from " + checkpoint_path() +

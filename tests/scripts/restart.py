@@ -177,9 +177,17 @@ for scene, kind, interval, rows in cases:
             # A run that does not repeat itself bit for bit (MUMPS on 2
             # ranks) is held to what it repeats: 10 times the difference
             # between two uninterrupted runs, plus 1e-9 of the column.
-            again = directory(name + "_again")
-            run(scene, again, ranks, interval)
-            noise = column_differences(ref, again)
+            # Two runs may agree by chance: up to four more, the largest
+            # difference of each column.
+            noise = None
+            for attempt in range(4):
+                again = directory(f"{name}_again_{attempt}")
+                run(scene, again, ranks, interval)
+                more = column_differences(ref, again)
+                noise = more if noise is None or more is None else {
+                    h: max(noise[h], more[h]) for h in noise}
+                if noise is not None and any(v > 0 for v in noise.values()):
+                    break
             diff = column_differences(ref, out)
             scale = column_scales(ref)
             repeats = noise is not None and all(v == 0 for v in noise.values())

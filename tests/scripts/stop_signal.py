@@ -22,6 +22,8 @@ import subprocess
 import sys
 import time
 
+from kill_job import job_pids
+
 source, hfpd, work, mpiexec = sys.argv[1:5]
 scene = os.path.join(source, "tests", "scenes", "fluid_driven_small.prm")
 failures = []
@@ -73,9 +75,7 @@ def run(name, ranks, sig):
         process.send_signal(sig)
     else:
         # The ranks are the processes running hfpd on this output folder.
-        pids = subprocess.run(["pgrep", "-f", hfpd + " .*" + out],
-                              capture_output=True, text=True).stdout.split()
-        pids = [int(p) for p in pids if int(p) != process.pid]
+        pids = [p for p in job_pids(hfpd, out) if p != process.pid]
         if len(pids) != ranks:
             failures.append(f"{name}: found {len(pids)} rank processes")
         for pid in pids:
