@@ -4,22 +4,39 @@
 # into doc/figures/accuracy_cost_EXAMPLE.png (doc/accuracy_cost.md shows
 # them).
 # Finished runs are kept under study-results/ and reused on a re-run.
-# Usage (after scripts/hfpd.sh): bash benchmarks/accuracy_cost.sh ex1|ex2|ex3 [JOBS]
+# Usage (after scripts/hfpd.sh):
+#   bash benchmarks/accuracy_cost.sh ex1|ex2|ex3|ex3_ramp|ex5_paper|ex5|kgd [JOBS]
+# (ex5 compares with ex5_paper's reference run: run ex5_paper first.)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 source scripts/ensure_matplotlib.sh
-example=${1:?"which study: ex1, ex2, ex3"}
+example=${1:?"which study: ex1, ex2, ex3, ex3_ramp, ex5_paper, ex5, kgd"}
 jobs=${2:-1}
-# study NAME SCENE ARGS...: one study into study-results/NAME, its table
-# and plot into doc/.
+# study NAME SCENE ARGS...: one study into study-results/NAME (or into
+# study-results/$RUNS, reusing another study's runs for a table of another
+# measure), its table and plot into doc/.
 study() {
   local name=$1
   shift
   /usr/bin/python3 scripts/study.py "$@" --jobs "$jobs" \
-    --out "study-results/$name"
-  cp "study-results/$name/study.csv" "doc/accuracy_cost_$name.csv"
-  cp "study-results/$name/study.md" "doc/accuracy_cost_$name.md"
-  cp "study-results/$name/study.png" "doc/figures/accuracy_cost_$name.png"
+    --out "study-results/${RUNS:-$name}"
+  local out=study-results/${RUNS:-$name}
+  cp "$out/study.csv" "doc/accuracy_cost_$name.csv"
+  cp "$out/study.md" "doc/accuracy_cost_$name.md"
+  cp "$out/study.png" "doc/figures/accuracy_cost_$name.png"
+}
+# Paper Ex. 5 case 1 (the fluid-driven crack) without pictures. Its box at
+# a grid spacing DX: (1 + DX/2) m on each side of the origin, so that the
+# crack line y = 0 runs half a cell off the node rows, as in the shipped
+# scene.
+ex5=(prm/natural_cracks_case1.prm
+  --set "Output/Sample times = "
+  --set "Output/Output interval = 1000000"
+  --set "Output/Write VTU = false"
+  --set "Output/Screen = quiet")
+ex5_box() {
+  echo "Geometry/Lower left corner = {-1 - $1/2}, {-1 - $1/2}"
+  echo "Geometry/Upper right corner = {1 + $1/2}, {1 + $1/2}"
 }
 case "$example" in
   ex2)
@@ -93,6 +110,23 @@ case "$example" in
         "partial volume" \
       --measure half_opening/sneddon --baseline "dx=0.01,m=3,quadrature=none" \
       --title "Ex. 3 (Sneddon's opening at 30 MPa): max |u/u_S - 1|, |x| <= 0.8 l_c"
+    # The same runs' first-break estimate (30 MPa s_c/s_max: the solid is
+    # linear until a bond breaks) against Griffith's 62.98 MPa.
+    RUNS=ex3 study ex3_first_break "${ex3[@]}" \
+      --set "Geometry/Lower left corner = -0.5, {-0.5 - dx/2}" \
+      --set "Geometry/Upper right corner = 0.5, {0.5 - dx/2}" \
+      --knob dx "Geometry/Grid spacing dx" 0.01 0.005 0.0025 \
+      --knob m "Peridynamics/Horizon ratio m" 3 4 6 \
+      --knob quadrature "Peridynamics/Volume correction" "none" \
+        "partial volume" \
+      --measure first_break_estimate --baseline "dx=0.01,m=3,quadrature=none" \
+      --title "Ex. 3: the first-break pressure against Griffith's"
+    # The solid's solver and its tolerance on the mesh-1 scene.
+    study ex3_solver "${ex3[@]}" \
+      --knob solver "Solid/Solver" "newton amg" adr \
+      --knob solid_tol "Solid/Residual tolerance" 1e-8 1e-6 1e-4 \
+      --measure half_opening/sneddon --baseline "solver=newton amg,solid_tol=1e-8" \
+      --title "Ex. 3 at dx = 0.01 m: Newton-AMG against ADR and the tolerance"
     # The box: Sneddon's plate is infinite. Square boxes of 1.28 and
     # 2.56 m (which nest 4 coarsening levels at every dx here), all-PD on
     # a uniform mesh against the PD zone around the notch on a graded mesh
@@ -116,8 +150,90 @@ case "$example" in
       done
     done
     ;;
+  ex3_ramp)
+    # Paper Ex. 3's whole ramp to 99 MPa: the pressure at which the
+    # fracture zone leaves the notch (propagation_pressure) against
+    # Griffith's, one knob at a time from mesh 1, in steps of 2 s
+    # (0.055 MPa) from 55 MPa on; the box the scene's at dx = 0.01 m.
+    study ex3_ramp prm/pressure_driven_mesh1.prm --mode one-at-a-time \
+      --set "Geometry/Lower left corner = -0.5, {-0.5 - dx/2}" \
+      --set "Geometry/Upper right corner = 0.5, {0.5 + dx/2}" \
+      --set "Time/Refine after = 2000" \
+      --set "Output/Write VTU = false" --set "Output/Screen = quiet" \
+      --knob dx "Geometry/Grid spacing dx" 0.01 0.005 \
+      --knob m "Peridynamics/Horizon ratio m" 3 4 6 \
+      --knob quadrature "Peridynamics/Volume correction" "none" \
+        "partial volume" \
+      --measure propagation_pressure --baseline "dx=0.01,m=3,quadrature=none" \
+      --title "Ex. 3: the pressure at which the crack leaves the notch"
+    ;;
+  ex5_paper)
+    # Paper Ex. 5 case 1 at the paper's resolution (dx = 0.01 m, the scene
+    # as shipped) on 2 ranks: dt = 1 ms (the paper's, the reference of the
+    # ex5 study) and 5 ms.
+    study ex5_paper "${ex5[@]}" --ranks 2 \
+      --knob dt "Time/Time step" 1e-3 5e-3 \
+      --reference "dt=1e-3" --baseline "dt=1e-3" --norm l2 \
+      --title "Ex. 5 case 1 at dx = 0.01 m: the time step (l2 over time)"
+    ;;
+  ex5)
+    # Paper Ex. 5 case 1 against the paper-resolution run (ex5_paper's
+    # dt = 1 ms run): one knob at a time from the coarse grid of
+    # scripts/verify_fluid_driven.sh (dx = 0.02 m, dt = 10 ms), on one rank
+    # each. The l2 norm over time: the bursts of growth come a step or two
+    # earlier or later, which the largest difference would count as a
+    # whole burst.
+    reference=study-results/ex5_paper/runs/dt=1e-3/results
+    [ -f $reference/statistics.csv ] ||
+      { echo "run 'benchmarks/accuracy_cost.sh ex5_paper' first" >&2; exit 1; }
+    mapfile -t box < <(ex5_box dx)
+    study ex5 "${ex5[@]}" --mode one-at-a-time \
+      --set "${box[0]}" --set "${box[1]}" \
+      --knob dx "Geometry/Grid spacing dx" 0.02 0.04 0.01 \
+      --knob dt "Time/Time step" 1e-2 2e-2 5e-3 \
+      --knob m "Peridynamics/Horizon ratio m" 3 2 4 \
+      --knob tol "Fluid driven/Coupling tolerance" 1e-3 1e-2 1e-4 \
+      --knob inner "Fluid driven/Inner solid reduction" 0.3 0.1 0.6 \
+      --knob solid_tol "Solid/Residual tolerance" 1e-6 1e-5 1e-8 \
+      --knob amg "Solid/Multigrid aggregation" smoothed plain \
+      --reference $reference --norm l2 \
+      --title "Ex. 5 case 1 against dx = 0.01 m, dt = 1 ms (l2 over time)"
+    # The coupling scheme: the monolithic step needs the crack pressure of
+    # the more damaged end, which both runs take here.
+    mapfile -t box < <(ex5_box 0.02)
+    study ex5_scheme "${ex5[@]}" --set "${box[0]}" --set "${box[1]}" \
+      --set "Solid/Broken bond pressure = more damaged end" \
+      --set "Geometry/Grid spacing dx = 0.02" --set "Time/Time step = 1e-2" \
+      --knob scheme "Fluid driven/Coupling scheme" "fixed stress" monolithic \
+      --reference $reference --norm l2 \
+      --title "Ex. 5 case 1: fixed stress against monolithic (dx = 0.02 m)"
+    ;;
+  kgd)
+    # Paper Ex. 4 (KGD, prm/kgd.prm) to 5 s on 2 ranks, one knob at a time
+    # from the scene at dt = 1e-2 s (doc/verification_hybrid.md: within
+    # 0.7 % of dt = 5e-3 s): the grid spacing along the crack, the time
+    # step, the PD zone's half height (zone, m) and the far field's coarsening levels
+    # (cells of dx 2^L at the box's edge). The base run is the reference:
+    # the kgd check's M-vertex solution is that of an impermeable rock, not
+    # this scene's answer. The box (32 m + dx/2 below and left of the
+    # origin) keeps the crack half a cell off the node rows at every dx.
+    study kgd prm/kgd.prm --mode one-at-a-time --ranks 2 \
+      --set "Geometry/Lower left corner = {-32 - dx/2}, {-32 - dx/2}" \
+      --set "Geometry/Upper right corner = {32 - dx/2}, {32 - dx/2}" \
+      --set "Time/End time = 5" --set "Output/Sample times = " \
+      --set "Verification/Check times = 1, 2, 5" \
+      --set "Output/Write VTU = false" --set "Output/Screen = quiet" \
+      --knob dx "Geometry/Grid spacing dx" 0.05 0.1 \
+      --knob dt "Time/Time step" 1e-2 2e-2 \
+      --set "Peridynamics/PD zone = -4.5, {-zone} : 4.5, {zone}" \
+      --knob zone - 1 0.5 \
+      --knob levels "Geometry/Far-field coarsening levels" 6 7 5 \
+      --reference "dx=0.05,dt=1e-2,zone=1,levels=6" \
+      --norm l2 \
+      --title "KGD to 5 s against dx = 0.05 m, dt = 1e-2 s (l2 over time)"
+    ;;
   *)
-    echo "unknown study '$example' (ex1, ex2, ex3)" >&2
+    echo "unknown study '$example' (ex1, ex2, ex3, ex3_ramp, ex5_paper, ex5, kgd)" >&2
     exit 1
     ;;
 esac

@@ -67,7 +67,8 @@ def parse_arguments(argv):
         "--knob", nargs="+", action="append", default=[],
         metavar=("NAME", "PATH VALUE"),
         help="a knob: its short NAME (used in run names and in --set "
-        "templates), the entry's PATH 'Subsection/Entry', and its values")
+        "templates), the entry's PATH 'Subsection/Entry' ('-' for a knob "
+        "that only --set templates use), and its values")
     parser.add_argument(
         "--mode", choices=["grid", "one-at-a-time"], default="grid",
         help="grid: every combination; one-at-a-time: the first value of "
@@ -86,9 +87,10 @@ def parse_arguments(argv):
                         help="MPI ranks per run (default 1: no mpirun)")
     parser.add_argument(
         "--reference", default=None,
-        help="for scenes without verification.csv: the run to compare "
-        "with, as 'name=value,name=value' or a run's folder (one with "
-        "statistics.csv); default the study's costliest run")
+        help="the run to compare with, as 'name=value,name=value' or a "
+        "run's folder (one with statistics.csv); given, it is used even "
+        "where the scene has an exact solution (whose verification.csv "
+        "is used otherwise); default the study's costliest run")
     parser.add_argument(
         "--baseline", default=None,
         help="the run of the paper's settings, 'name=value,...': the "
@@ -171,7 +173,8 @@ def expand(template, setting):
 
 
 def overrides_of(args, setting, results):
-    overrides = [f"{k['path']} = {setting[k['name']]}" for k in args.knobs]
+    overrides = [f"{k['path']} = {setting[k['name']]}" for k in args.knobs
+                 if k["path"] != "-"]
     overrides += [expand(extra, setting) for extra in args.extra]
     # Last, so that no --set moves a run's output elsewhere.
     overrides.append(f"Scene/Output directory = {results}")
@@ -407,7 +410,7 @@ def measure(args, records):
     if not finished:
         return "no finished run"
     exact = {r["name"]: verification_errors(r["results"]) for r in finished}
-    if finished and all(e is not None for e in exact.values()):
+    if args.reference is None and all(e is not None for e in exact.values()):
         for record in finished:
             record["errors"] = exact[record["name"]]
         return "verification.csv (against the exact solution)"
