@@ -12,13 +12,14 @@ cd "$(dirname "$0")/.."
 source scripts/ensure_matplotlib.sh
 example=${1:?"which study: ex1, ex2, ex3, ex3_ramp, ex5_paper, ex5, kgd"}
 jobs=${2:-1}
+hfpd=${HFPD:-build/hfpd} # another build of hfpd, if given
 # study NAME SCENE ARGS...: one study into study-results/NAME (or into
 # study-results/$RUNS, reusing another study's runs for a table of another
 # measure), its table and plot into doc/.
 study() {
   local name=$1
   shift
-  /usr/bin/python3 scripts/study.py "$@" --jobs "$jobs" \
+  /usr/bin/python3 scripts/study.py "$@" --jobs "$jobs" --hfpd "$hfpd" \
     --out "study-results/${RUNS:-$name}"
   local out=study-results/${RUNS:-$name}
   cp "$out/study.csv" "doc/accuracy_cost_$name.csv"
@@ -198,6 +199,16 @@ case "$example" in
       --knob amg "Solid/Multigrid aggregation" smoothed plain \
       --reference $reference --norm l2 \
       --title "Ex. 5 case 1 against dx = 0.01 m, dt = 1 ms (l2 over time)"
+    # The paper's grid at larger steps and a looser solid (the knobs that
+    # cost least above), one at a time from dx = 0.01 m, dt = 10 ms.
+    mapfile -t box < <(ex5_box 0.01)
+    study ex5_fine "${ex5[@]}" --mode one-at-a-time \
+      --set "${box[0]}" --set "${box[1]}" \
+      --set "Geometry/Grid spacing dx = 0.01" \
+      --knob dt "Time/Time step" 1e-2 2e-2 \
+      --knob solid_tol "Solid/Residual tolerance" 1e-6 1e-5 \
+      --reference $reference --norm l2 \
+      --title "Ex. 5 case 1 at dx = 0.01 m against dt = 1 ms (l2 over time)"
     # The coupling scheme: the monolithic step needs the crack pressure of
     # the more damaged end, which both runs take here.
     mapfile -t box < <(ex5_box 0.02)

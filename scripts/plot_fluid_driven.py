@@ -124,11 +124,11 @@ def features(name, s):
         if name in ("case1", "case2") or name.startswith("rate"):
             asym = abs(xmin[-1] + xmax[-1]) / 2
             out.append(("symmetric about x = 0 (tips within 2 dx)", asym <= 2 * DX + 1e-12,
-                        f"|x_min + x_max|/2 = {asym:.3f} m = {asym/DX:.1f} dx"))
+                        f"abs(x_min + x_max)/2 = {asym:.3f} m = {asym/DX:.1f} dx"))
         if name == "case1" or name.startswith("rate"):
             height = max(ymax[-1], -ymin[-1])
             out.append(("branching (or leaving the crack line)", height > 2 * DX + 1e-12,
-                        f"cluster reaches |y| = {height:.3f} m"))
+                        f"cluster reaches abs(y) = {height:.3f} m"))
     return out
 
 

@@ -18,6 +18,7 @@
 #include <hfpd/coupling/crack_aperture.h>
 #include <hfpd/hydraulic_fracture_problem.h>
 #include <hfpd/memory_estimate.h>
+#include <hfpd/peridynamics/peridynamic_zone_growth.h>
 #include <hfpd/start_warnings.h>
 #include <hfpd/stop_request.h>
 #include <hfpd/time_grid.h>
@@ -84,6 +85,14 @@ namespace hfpd
   HydraulicFractureProblem<dim>::setup()
   {
     TimerOutput::Scope t(timer, "setup");
+    // A run that refined ahead of its zone goes on on the refined mesh.
+    if (start != RunStart::fresh && scene.zone_growth_remeshing &&
+        Utilities::MPI::broadcast(comm,
+                                  std::filesystem::exists(checkpoint_path()),
+                                  0))
+      scene.extend_growth_region(
+        Checkpoint<dim>::stored_boxes(checkpoint_path(),
+                                      "scene/growth region extensions"));
     scene.create_mesh(tria);
     flow.attach_timer(timer);
     flow.setup();
@@ -199,6 +208,9 @@ namespace hfpd
           "pd_nodes", double(solid->n_global_peridynamic_nodes()));
         result.columns.emplace_back("pd_nodes_switched",
                                     double(quasi_static->n_switched()));
+        if (scene.zone_growth_remeshing)
+          result.columns.emplace_back("vertices",
+                                      double(flow.dof_handler().n_dofs()));
       }
     output->record_step(time.step_number(), time.current(), dt, result);
     output->record_samples(time);
@@ -222,6 +234,8 @@ namespace hfpd
     auto columns = kind->statistics_columns();
     if (scene.grows_zone() && quasi_static)
       columns.insert(columns.end(), {"pd_nodes", "pd_nodes_switched"});
+    if (scene.grows_zone() && quasi_static && scene.zone_growth_remeshing)
+      columns.push_back("vertices");
     output->open(prm_handler, columns, check != nullptr);
     // A checkpoint of an earlier run must not be resumed with this run's
     // files.
@@ -321,7 +335,8 @@ namespace hfpd
                   << "; the summary is of the steps taken" << std::endl;
             break;
           }
-        if (!time.is_at_end() && checkpoint_due(step))
+        if (!time.is_at_end() && (refines_ahead_of_zone(step, time.current()) ||
+                                  checkpoint_due(step)))
           {
             write_checkpoint(time);
             return RunEnd::checkpointed;
@@ -329,19 +344,31 @@ namespace hfpd
       }
 
     // At the end too, so that a later 'Time/End time' continues from here.
-    if (!stop_signal &&
-        (checkpoint_interval.steps > 0 || checkpoint_interval.seconds > 0))
+    const bool checkpoints =
+      checkpoint_interval.steps > 0 || checkpoint_interval.seconds > 0;
+    if (!stop_signal && checkpoints)
       write_checkpoint(time);
+    // The refinements' own checkpoint is not one the run was asked for.
+    if (!stop_signal && !checkpoints &&
+        !scene.growth_region_extensions().empty() &&
+        Utilities::MPI::this_mpi_process(comm) == 0)
+      std::filesystem::remove(checkpoint_path());
     if (check)
       check->print_summary(pcout);
     kind->print_summary(pcout);
     if (quasi_static && quasi_static->has_rigid_plate())
       print_plate_summary(time.current());
     if (scene.grows_zone() && quasi_static)
-      pcout << "PD zone: " << quasi_static->n_switched()
-            << " finite element vertices became PD nodes; "
-            << solid->n_global_peridynamic_nodes() << " PD nodes at the end"
-            << std::endl;
+      {
+        pcout << "PD zone: " << quasi_static->n_switched()
+              << " finite element vertices became PD nodes; "
+              << solid->n_global_peridynamic_nodes() << " PD nodes at the end";
+        if (scene.zone_growth_remeshing)
+          pcout << "; the mesh refined ahead of it "
+                << scene.growth_region_extensions().size() << " time(s), "
+                << flow.dof_handler().n_dofs() << " vertices at the end";
+        pcout << std::endl;
+      }
     print_timing();
     return stop_signal ? RunEnd::stopped : RunEnd::finished;
   }
@@ -371,6 +398,27 @@ namespace hfpd
       return Utilities::MPI::broadcast(
         comm, since_checkpoint.wall_time() >= checkpoint_interval.seconds, 0);
     return false;
+  }
+
+  template <int dim>
+  bool
+  HydraulicFractureProblem<dim>::refines_ahead_of_zone(const unsigned int step,
+                                                       const double       t)
+  {
+    if (!scene.zone_growth_remeshing || !quasi_static ||
+        !quasi_static->zone_growth())
+      return false;
+    const auto box = quasi_static->zone_growth()->region_extension();
+    if (!box)
+      return false;
+    scene.extend_growth_region(
+      std::vector<std::pair<Point<dim>, Point<dim>>>{*box});
+    pcout << "step " << step << " (t = " << t
+          << " s): the PD zone nears the edge of its growth region; the mesh "
+             "is refined to dx in ["
+          << box->first << "] - [" << box->second << "] (refinement "
+          << scene.growth_region_extensions().size() << ")" << std::endl;
+    return true;
   }
 
   template <int dim>
@@ -455,6 +503,8 @@ namespace hfpd
             "Timing and Write VTU may change; run without --resume to start "
             "again.");
       }
+    auto extensions = scene.growth_region_extensions();
+    checkpoint.boxes("scene/growth region extensions", extensions);
     time.serialize(checkpoint);
     flow.serialize(checkpoint);
     if (quasi_static)

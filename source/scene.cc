@@ -223,6 +223,7 @@ namespace hfpd
       parse_cracks(prm.cracks.natural_cracks, "Cracks/Natural cracks");
 
     parse_growth_margin(prm.peridynamics.zone_growth_margin);
+    zone_growth_remeshing = prm.peridynamics.zone_growth_remeshing;
     parse_pd_zone(prm.peridynamics.pd_zone);
 
     coarsening_levels = g.coarsening_levels;
@@ -559,6 +560,15 @@ namespace hfpd
           }
         region.emplace_back(low, high);
       }
+    for (auto [low, high] : added_growth_region)
+      {
+        for (unsigned int d = 0; d < dim; ++d)
+          {
+            low[d]  = std::max(lower_left[d], low[d] - extra);
+            high[d] = std::min(upper_right[d], high[d] + extra);
+          }
+        region.emplace_back(low, high);
+      }
     return region;
   }
 
@@ -689,6 +699,11 @@ namespace hfpd
                            "' leaves the domain.");
         pd_zone.emplace_back(low, high);
       }
+    if (zone_growth_remeshing && !grows_zone())
+      throw InputError(
+        "entry 'Peridynamics/PD zone growth remeshing' = true needs a zone "
+        "that grows: set 'Peridynamics/PD zone growth margin' above 0, or "
+        "the remeshing to false.");
     if (grows_zone() && pd_zone.empty())
       throw InputError("entry 'Peridynamics/PD zone growth margin' = " +
                        zone_growth_margin_text +

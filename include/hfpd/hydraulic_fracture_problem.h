@@ -102,6 +102,12 @@ namespace hfpd
     /// Whether a checkpoint is due after @p step (the same on every rank).
     bool
     checkpoint_due(const unsigned int step) const;
+    /// With 'Peridynamics/PD zone growth remeshing': whether the zone has
+    /// come near the edge of its growth region after @p step, in which
+    /// case the region is widened (the next problem's mesh is refined
+    /// there) and the change printed. The same on every rank.
+    bool
+    refines_ahead_of_zone(const unsigned int step, const double t);
 
     /// Whether the scene has PD nodes: for its cracks' damage or for a
     /// solid the kind solves ("model only what a scene requires").

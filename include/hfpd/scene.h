@@ -90,8 +90,9 @@ namespace hfpd
       return zone_growth_margin.norm() > 0;
     }
 
-    /// Where the zone may grow: its boxes widened by the margin, clipped
-    /// to the domain.
+    /// Where the zone may grow: its boxes widened by the margin, and the
+    /// boxes a run has added to it (extend_growth_region()), clipped to the
+    /// domain.
     std::vector<std::pair<Point<dim>, Point<dim>>>
     growth_region() const
     {
@@ -107,6 +108,26 @@ namespace hfpd
     family_region() const
     {
       return widened_zone(family_radius);
+    }
+
+    /// Add @p boxes to the region where the zone may grow (before
+    /// create_mesh(): the fine region and the family region follow it).
+    /// 'Peridynamics/PD zone growth remeshing' adds one each time the zone
+    /// comes near the region's edge; a restart adds them all again.
+    void
+    extend_growth_region(
+      const std::vector<std::pair<Point<dim>, Point<dim>>> &boxes)
+    {
+      added_growth_region.insert(added_growth_region.end(),
+                                 boxes.begin(),
+                                 boxes.end());
+    }
+
+    /// The boxes extend_growth_region() added, in order.
+    const std::vector<std::pair<Point<dim>, Point<dim>>> &
+    growth_region_extensions() const
+    {
+      return added_growth_region;
     }
 
     /// Whether @p p lies in one of @p boxes (two opposite corners, lower
@@ -188,8 +209,10 @@ namespace hfpd
     std::vector<std::pair<Point<dim>, Point<dim>>> pd_zone;
     /// 'Peridynamics/PD zone growth margin' per axis (0: the zone does not
     /// grow), and the entry as written, for messages.
-    Tensor<1, dim>                 zone_growth_margin;
-    std::string                    zone_growth_margin_text = "0";
+    Tensor<1, dim> zone_growth_margin;
+    std::string    zone_growth_margin_text = "0";
+    /// 'Peridynamics/PD zone growth remeshing'.
+    bool                           zone_growth_remeshing = false;
     std::vector<LineSegment>       initial_cracks;
     std::vector<LineSegment>       natural_cracks;
     std::array<FlowSide, 2 * dim>  flow_sides;
@@ -220,8 +243,11 @@ namespace hfpd
     std::vector<SampleLine>            sample_lines;
 
   private:
+    std::vector<std::pair<Point<dim>, Point<dim>>> added_growth_region;
+
     /// The PD zone's boxes widened by the growth margin and @p extra on
-    /// every side, clipped to the domain.
+    /// every side, and the added growth region's widened by @p extra,
+    /// clipped to the domain.
     std::vector<std::pair<Point<dim>, Point<dim>>>
     widened_zone(const double extra) const;
 

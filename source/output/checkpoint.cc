@@ -26,7 +26,7 @@ namespace hfpd
     // Changes whenever what a checkpoint holds changes: an older one is
     // refused rather than misread.
     const std::string  magic   = "hfpd checkpoint";
-    constexpr unsigned version = 1;
+    constexpr unsigned version = 2;
 
     // Sorts blocks of @p width keys of @p keys (with their @p values of
     // @p n_values each) and returns them.
@@ -129,6 +129,21 @@ namespace hfpd
     : Checkpoint(node_dofs, lower_left, dx, comm)
   {
     is_saving = false;
+    read(path, [&](boost::archive::binary_iarchive &in) {
+      in >> numbers >> words >> nodes >> pairs >> cells;
+    });
+    for (std::size_t c = dim; c < cells.size(); c += dim + 1)
+      cell_sides.push_back(cells[c]);
+    std::sort(cell_sides.begin(), cell_sides.end());
+    cell_sides.erase(std::unique(cell_sides.begin(), cell_sides.end()),
+                     cell_sides.end());
+  }
+
+  template <int dim>
+  template <typename Reader>
+  void
+  Checkpoint<dim>::read(const std::string &path, const Reader &reader)
+  {
     std::ifstream file(path, std::ios::binary);
     if (!file)
       throw InputError("cannot read the checkpoint '" + path + "'.");
@@ -142,13 +157,57 @@ namespace hfpd
           throw InputError("'" + path + "' is not a checkpoint of a " +
                            std::to_string(dim) + "D run of this hfpd (format " +
                            std::to_string(version) + ").");
-        in >> numbers >> words >> nodes >> pairs;
+        reader(in);
       }
     catch (const boost::archive::archive_exception &e)
       {
         throw InputError("the checkpoint '" + path +
                          "' cannot be read: " + e.what() + ".");
       }
+  }
+
+  namespace
+  {
+    template <int dim>
+    std::vector<std::pair<Point<dim>, Point<dim>>>
+    unflatten_boxes(const std::vector<double> &corners)
+    {
+      std::vector<std::pair<Point<dim>, Point<dim>>> boxes(corners.size() /
+                                                           (2 * dim));
+      for (std::size_t b = 0; b < boxes.size(); ++b)
+        for (unsigned int d = 0; d < dim; ++d)
+          {
+            boxes[b].first[d]  = corners[2 * dim * b + d];
+            boxes[b].second[d] = corners[2 * dim * b + dim + d];
+          }
+      return boxes;
+    }
+  } // namespace
+
+  template <int dim>
+  std::vector<typename Checkpoint<dim>::Box>
+  Checkpoint<dim>::stored_boxes(const std::string &path,
+                                const std::string &name)
+  {
+    std::map<std::string, std::vector<double>> stored;
+    read(path, [&](boost::archive::binary_iarchive &in) { in >> stored; });
+    const auto it = stored.find(name);
+    return it == stored.end() ? std::vector<Box>() :
+                                unflatten_boxes<dim>(it->second);
+  }
+
+  template <int dim>
+  void
+  Checkpoint<dim>::boxes(const std::string &name, std::vector<Box> &v)
+  {
+    std::vector<double> corners;
+    for (const auto &[low, high] : v)
+      for (const auto &p : {low, high})
+        for (unsigned int d = 0; d < dim; ++d)
+          corners.push_back(p[d]);
+    values(name, corners);
+    if (!is_saving)
+      v = unflatten_boxes<dim>(corners);
   }
 
   template <int dim>
@@ -230,16 +289,73 @@ namespace hfpd
       {
         const Key  k     = key(points[i]);
         const long block = find_block(data.keys, dim, k.data());
-        if (block < 0)
+        if (block >= 0)
+          for (unsigned int c = 0; c < n_components; ++c)
+            v[n_components * i + c] = data.values[n_components * block + c];
+        else if (!interpolate(data, k, &v[n_components * i]))
           {
             std::ostringstream s;
             s << "the checkpoint has no node at (" << points[i] << ") for '"
-              << name << "': it was written for another mesh.";
+              << name << "', nor a cell of its mesh around it: it was "
+              << "written for another mesh.";
             throw InputError(s.str());
           }
-        for (unsigned int c = 0; c < n_components; ++c)
-          v[n_components * i + c] = data.values[n_components * block + c];
       }
+  }
+
+  // A vertex the mesh gained by refinement lies in a cell of the
+  // checkpoint's mesh, whose corners it has: the Q1 field there is
+  // multilinear in the corners' values (a hanging corner's value satisfies
+  // its constraint already). Cells are aligned on multiples of their side
+  // from the box's corner, so the cell of side h around k starts at
+  // floor(k/h) h; the one side at which such a cell is active is the cell.
+  template <int dim>
+  bool
+  Checkpoint<dim>::interpolate(const NodeData &data,
+                               const Key      &k,
+                               double         *value) const
+  {
+    for (const std::int64_t h : cell_sides)
+      for (unsigned int shift = 0; shift < (1u << dim); ++shift)
+        {
+          // On a cell's lower side the vertex is on the upper side of the
+          // cell below too (the only one at the box's upper side).
+          std::array<std::int64_t, dim + 1> cell;
+          bool                              valid = true;
+          for (unsigned int d = 0; d < dim; ++d)
+            {
+              cell[d] = (k[d] / h) * h; // keys are >= 0
+              if (shift & (1u << d))
+                {
+                  valid = valid && cell[d] == k[d];
+                  cell[d] -= h;
+                }
+            }
+          cell[dim] = h;
+          if (!valid || find_block(cells, dim + 1, cell.data()) < 0)
+            continue;
+          for (unsigned int c = 0; c < data.n_components; ++c)
+            value[c] = 0;
+          for (unsigned int corner = 0; corner < (1u << dim); ++corner)
+            {
+              Key    at;
+              double weight = 1;
+              for (unsigned int d = 0; d < dim; ++d)
+                {
+                  const bool   upper = corner & (1u << d);
+                  const double t     = double(k[d] - cell[d]) / double(h);
+                  at[d]              = cell[d] + (upper ? h : 0);
+                  weight *= upper ? t : 1 - t;
+                }
+              const long block = find_block(data.keys, dim, at.data());
+              if (block < 0)
+                return false;
+              for (unsigned int c = 0; c < data.n_components; ++c)
+                value[c] += weight * data.values[data.n_components * block + c];
+            }
+          return true;
+        }
+    return false;
   }
 
   template <int dim>
@@ -312,6 +428,21 @@ namespace hfpd
   void
   Checkpoint<dim>::write(const std::string &path) const
   {
+    // The mesh's active cells, each its lower corner's key and its side,
+    // for a run on a refined mesh to interpolate at its new vertices.
+    std::vector<std::int64_t> owned_cells;
+    for (const auto &cell : dofs.active_cell_iterators())
+      if (cell->is_locally_owned())
+        {
+          const auto box = cell->bounding_box();
+          for (const auto k : key(box.get_boundary_points().first))
+            owned_cells.push_back(k);
+          owned_cells.push_back(std::llround(box.side_length(0) / quantum));
+        }
+    std::vector<std::int64_t> all_cells;
+    for (const auto &part : Utilities::MPI::gather(comm, owned_cells, 0))
+      all_cells.insert(all_cells.end(), part.begin(), part.end());
+    sort_blocks(all_cells, dim + 1, nullptr, 0);
     std::string failure;
     if (Utilities::MPI::this_mpi_process(comm) == 0)
       try
@@ -320,7 +451,8 @@ namespace hfpd
           {
             boost::archive::binary_oarchive out(bytes);
             const unsigned int              v = version, d = dim;
-            out << magic << v << d << numbers << words << nodes << pairs;
+            out << magic << v << d << numbers << words << nodes << pairs
+                << all_cells;
           }
           // A kill at any moment leaves either the old checkpoint or the
           // new one, each complete: the rename is atomic, and the data are

@@ -210,6 +210,41 @@ namespace hfpd
   }
 
   template <int dim>
+  std::optional<typename PeridynamicZoneGrowth<dim>::Box>
+  PeridynamicZoneGrowth<dim>::region_extension() const
+  {
+    const auto &scene = solid.scene_of();
+    // Widened by @p share of the margin on every side, clipped.
+    const auto widened = [&](Box box, const double share) {
+      for (unsigned int d = 0; d < dim; ++d)
+        {
+          const double w = share * scene.zone_growth_margin[d];
+          box.first[d]   = std::max(scene.lower_left[d], box.first[d] - w);
+          box.second[d]  = std::min(scene.upper_right[d], box.second[d] + w);
+        }
+      return box;
+    };
+    const double tolerance = 1e-8 * scene.dx;
+    const auto   outside   = [&](const Point<dim> &p) {
+      return !Scene<dim>::in_boxes(growth_region, p, tolerance);
+    };
+    // A box found clear stays so: the region only widens.
+    while (n_clear < grown.size() &&
+           !for_each_lattice_point(widened(grown[n_clear], 0.5), outside))
+      ++n_clear;
+    if (n_clear == grown.size())
+      return {};
+    Box bounds = grown.front();
+    for (const auto &[low, high] : grown)
+      for (unsigned int d = 0; d < dim; ++d)
+        {
+          bounds.first[d]  = std::min(bounds.first[d], low[d]);
+          bounds.second[d] = std::max(bounds.second[d], high[d]);
+        }
+    return widened(bounds, 1.0);
+  }
+
+  template <int dim>
   types::global_dof_index
   PeridynamicZoneGrowth<dim>::switch_nodes()
   {

@@ -510,23 +510,11 @@ namespace hfpd
     solid.serialize(checkpoint);
     if (growth)
       {
-        std::vector<double> corners;
-        for (const auto &[low, high] : growth->grown_boxes())
-          for (const auto &p : {low, high})
-            for (unsigned int d = 0; d < dim; ++d)
-              corners.push_back(p[d]);
-        checkpoint.values("solid/grown boxes", corners);
+        auto boxes = growth->grown_boxes();
+        checkpoint.boxes("solid/grown boxes", boxes);
         checkpoint.value("solid/switched nodes", n_switched_nodes);
         if (!checkpoint.saving())
           {
-            std::vector<typename PeridynamicZoneGrowth<dim>::Box> boxes(
-              corners.size() / (2 * dim));
-            for (std::size_t b = 0; b < boxes.size(); ++b)
-              for (unsigned int d = 0; d < dim; ++d)
-                {
-                  boxes[b].first[d]  = corners[2 * dim * b + d];
-                  boxes[b].second[d] = corners[2 * dim * b + dim + d];
-                }
             growth->restore(boxes);
             forces.update_peridynamic_nodes();
           }

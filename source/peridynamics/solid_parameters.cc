@@ -4,6 +4,7 @@
 namespace hfpd
 {
   using dealii::Patterns::Anything;
+  using dealii::Patterns::Bool;
   using dealii::Patterns::Double;
   using dealii::Patterns::Integer;
 
@@ -59,8 +60,21 @@ namespace hfpd
       "an intact bond stretched beyond 'PD zone growth stretch' s_c (the "
       "zone grows by boxes around such nodes; the solid is solved again "
       "when it grew). A zone that would grow beyond the margin stops the "
-      "run (the mesh is not refined during a run yet).",
+      "run, unless 'PD zone growth remeshing' widens the margin first.",
       Anything());
+    prm.add_parameter(
+      "PD zone growth remeshing",
+      zone_growth_remeshing,
+      "Whether the mesh is refined ahead of a growing zone: at the end of a "
+      "step in which a grown box has come within half the margin of the "
+      "growth region's edge, the region gains the bounding box of the grown "
+      "boxes widened by the margin, the cells there are refined to dx, and "
+      "the run goes on from the step's state on the new mesh (its fields "
+      "interpolated at the new vertices, the broken bonds kept; "
+      "doc/theory_hybrid.md section 9.3). The margin is then how far the "
+      "zone may grow in one step. Each refinement is printed and counted "
+      "(statistics.csv 'vertices').",
+      Bool());
     prm.add_parameter("PD zone growth radius",
                       zone_growth_radius,
                       "The half-width, in horizons, of the box around a "

@@ -4,9 +4,11 @@
 // element vertices around them become PD nodes, and the solid is solved
 // again. (1) The solution equals, to the solver's tolerance, that of a
 // scene whose zone is the grown one from the start; (2) the grown zone
-// still passes the linear patch test (no ghost forces); (3) a zone that
-// would grow beyond its margin stops the solve with the step, the time and
-// the place. The boxes are the same on 1 and 2 ranks.
+// still passes the linear patch test (no ghost forces); (3) grown boxes
+// near the edge of the growth region ask for it to widen (the refinement
+// ahead of the zone); (4) a zone that would grow beyond its margin stops
+// the solve with the step, the time and the place. The boxes are the same
+// on 1 and 2 ranks.
 #include <deal.II/base/mpi.h>
 
 #include <hfpd/errors.h>
@@ -143,7 +145,17 @@ main(int argc, char **argv)
   log << "grown zone, linear field: max |F|/(E 1e-3 dx) off the boundary = "
       << (worst < 1e-9 ? "round-off (met)" : "NOT met") << std::endl;
 
-  // (3) A margin too narrow for the growth.
+  // (3) Grown boxes within half the margin (0.08 m) of the growth region's
+  // edge (x = 0.76) ask for it to widen by their bounding box and the
+  // margin (its refinement ahead of the zone).
+  if (const auto box = qs.zone_growth()->region_extension())
+    log << "grown boxes near the region's edge: widen it by [" << box->first
+        << "] - [" << box->second << "]" << std::endl;
+  else
+    log << "grown boxes near the region's edge: no widening (NOT met)"
+        << std::endl;
+
+  // (4) A margin too narrow for the growth.
   PdSetup<2>                 narrow(scene_text(zone, 0.04));
   hfpd::QuasiStaticSolver<2> qs_narrow(*narrow.solid, narrow.prm);
   qs_narrow.set_pore_pressure(spot(*narrow.solid, centre),

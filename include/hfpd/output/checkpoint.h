@@ -55,6 +55,14 @@ namespace hfpd
                const MPI_Comm         comm,
                const std::string     &path);
 
+    using Box = std::pair<Point<dim>, Point<dim>>;
+
+    /// The boxes stored under @p name (by boxes()) in the checkpoint
+    /// @p path (none if it has none), read before there is a mesh to read
+    /// the rest for.
+    static std::vector<Box>
+    stored_boxes(const std::string &path, const std::string &name);
+
     bool
     saving() const
     {
@@ -80,6 +88,10 @@ namespace hfpd
     /// Numbers that are the same on every rank.
     void
     values(const std::string &name, std::vector<double> &v);
+
+    /// Boxes (lower and upper corner) that are the same on every rank.
+    void
+    boxes(const std::string &name, std::vector<Box> &v);
 
     /// Texts that are the same on every rank.
     void
@@ -107,8 +119,10 @@ namespace hfpd
 
     /// @p n_components values per node at @p points (one rank's nodes,
     /// each owned by one rank): values[n_components k + c] at points[k].
-    /// Loading fills @p values at the given points; a point the
-    /// checkpoint does not have throws InputError.
+    /// Loading fills @p values at the given points; at a point the
+    /// checkpoint does not have, a vertex added by refinement, they are
+    /// interpolated in the checkpoint mesh's cell around it; a point in
+    /// none throws InputError.
     void
     node_field(const std::string             &name,
                const std::vector<Point<dim>> &points,
@@ -157,6 +171,18 @@ namespace hfpd
       }
     };
 
+    /// Opens @p path, checks its header and hands the archive to
+    /// @p reader; throws InputError if it cannot.
+    template <typename Reader>
+    static void
+    read(const std::string &path, const Reader &reader);
+
+    /// The multilinear interpolation of @p data at @p k in the cell of
+    /// the checkpoint's mesh around it, into @p value; false if there is
+    /// none.
+    bool
+    interpolate(const NodeData &data, const Key &k, double *value) const;
+
     const DoFHandler<dim>                           &dofs;
     const Point<dim>                                 origin;
     const double                                     quantum;
@@ -167,6 +193,11 @@ namespace hfpd
     std::map<std::string, std::vector<std::string>>  words;
     std::map<std::string, NodeData>                  nodes;
     std::map<std::string, std::vector<std::int64_t>> pairs; // 2 dim per pair
+    /// The checkpoint mesh's active cells: dim keys of the lower corner and
+    /// the side (in keys) each, sorted.
+    std::vector<std::int64_t> cells;
+    /// The sides of those cells, each once, ascending.
+    std::vector<std::int64_t> cell_sides;
   };
 } // namespace hfpd
 

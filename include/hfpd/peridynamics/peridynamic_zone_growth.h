@@ -43,6 +43,14 @@ namespace hfpd
     types::global_dof_index
     restore(const std::vector<Box> &boxes);
 
+    /// Where the growth region must widen before the zone reaches its
+    /// edge: once a grown box lies within half the margin of it (per
+    /// axis), the bounding box of all grown boxes widened by the margin,
+    /// clipped to the domain; none while every box is clear of the edge.
+    /// The same on every rank.
+    std::optional<Box>
+    region_extension() const;
+
     /// The boxes the zone has grown by, in the order they were added.
     const std::vector<Box> &
     grown_boxes() const
@@ -77,6 +85,8 @@ namespace hfpd
     const double           stretch_limit;
     std::vector<Box>       growth_region;
     std::vector<Box>       grown;
+    /// The grown boxes region_extension() has found clear of the edge.
+    mutable std::size_t n_clear = 0;
     /// Owned nodes whose box is PD already: they need no more looks.
     std::vector<bool> settled;
     /// Whether each lattice point of the growth region's bounding box is

@@ -40,6 +40,9 @@ namespace hfpd
     std::string zone_growth_margin  = "0";
     double      zone_growth_radius  = 3;
     double      zone_growth_stretch = 0.5;
+    /// Whether the growth region (and with it the fine cells) is widened
+    /// during a run when the zone comes near its edge.
+    bool zone_growth_remeshing = false;
 
     void
     add_parameters(ParameterHandler &prm);
