@@ -413,11 +413,14 @@ namespace hfpd
       return false;
     scene.extend_growth_region(
       std::vector<std::pair<Point<dim>, Point<dim>>>{*box});
-    pcout << "step " << step << " (t = " << t
-          << " s): the PD zone nears the edge of its growth region; the mesh "
-             "is refined to dx in ["
-          << box->first << "] - [" << box->second << "] (refinement "
-          << scene.growth_region_extensions().size() << ")" << std::endl;
+    // Its own precision: the progress lines change the stream's.
+    std::ostringstream s;
+    s << std::setprecision(6) << "step " << step << " (t = " << t
+      << " s): the PD zone nears the edge of its growth region; the mesh is "
+         "refined to dx in ["
+      << box->first << "] - [" << box->second << "] (refinement "
+      << scene.growth_region_extensions().size() << ")";
+    pcout << s.str() << std::endl;
     return true;
   }
 
