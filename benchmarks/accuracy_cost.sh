@@ -5,12 +5,13 @@
 # them).
 # Finished runs are kept under study-results/ and reused on a re-run.
 # Usage (after scripts/hfpd.sh):
-#   bash benchmarks/accuracy_cost.sh ex1|ex2|ex3|ex3_ramp|ex5_paper|ex5|kgd [JOBS]
-# (ex5 compares with ex5_paper's reference run: run ex5_paper first.)
+#   bash benchmarks/accuracy_cost.sh ex1|ex2|ex3|ex3_ramp|ex5_paper|ex5|kgd|kgd_remesh [JOBS]
+# (ex5 compares with ex5_paper's reference run, kgd_remesh with kgd's: run
+# ex5_paper and kgd first.)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 source scripts/ensure_matplotlib.sh
-example=${1:?"which study: ex1, ex2, ex3, ex3_ramp, ex5_paper, ex5, kgd"}
+example=${1:?"which study: ex1, ex2, ex3, ex3_ramp, ex5_paper, ex5, kgd, kgd_remesh"}
 jobs=${2:-1}
 hfpd=${HFPD:-build/hfpd} # another build of hfpd, if given
 # study NAME SCENE ARGS...: one study into study-results/NAME (or into
@@ -243,8 +244,23 @@ case "$example" in
       --norm l2 \
       --title "KGD to 5 s against dx = 0.05 m, dt = 1e-2 s (l2 over time)"
     ;;
+  kgd_remesh)
+    # prm/kgd_remesh.prm to 5 s on 2 ranks: the PD zone starts around the
+    # starter crack and grows, the mesh refined ahead of it, against the kgd
+    # study's base run (prm/kgd.prm, its fixed PD strip): run kgd first.
+    reference=study-results/kgd/runs/dx=0.05_dt=1e-2_zone=1_levels=6/results
+    [ -f $reference/statistics.csv ] ||
+      { echo "run 'benchmarks/accuracy_cost.sh kgd' first" >&2; exit 1; }
+    study kgd_remesh prm/kgd_remesh.prm --ranks 2 \
+      --set "Time/End time = 5" --set "Output/Sample times = " \
+      --set "Verification/Check times = 1, 2, 5" \
+      --set "Output/Write VTU = false" --set "Output/Screen = quiet" \
+      --knob dt "Time/Time step" 1e-2 \
+      --reference $reference --norm l2 \
+      --title "KGD to 5 s, the zone grown and the mesh refined ahead of it"
+    ;;
   *)
-    echo "unknown study '$example' (ex1, ex2, ex3, ex3_ramp, ex5_paper, ex5, kgd)" >&2
+    echo "unknown study '$example' (ex1, ex2, ex3, ex3_ramp, ex5_paper, ex5, kgd, kgd_remesh)" >&2
     exit 1
     ;;
 esac

@@ -581,16 +581,26 @@ def plot(args, records, points, front, measure_name):
     axes.loglog([p[1] for p in on_front], [p[2] for p in on_front], "o-",
                 color="C3", drawstyle="steps-post", label="Pareto front")
     # Only the front is labelled: the other runs' names would overlap; the
-    # table has them all.
+    # table has them all. One knob at a time, a run is named by what it
+    # changes from the base.
+    settings = {r["name"]: r["setting"] for r in records}
+    base = settings_of(args.knobs, args.mode)[0]
+
+    def label(name):
+        setting = settings[name]
+        if args.mode == "one-at-a-time":
+            changed = [f"{k}={v}" for k, v in setting.items() if base[k] != v]
+            return ", ".join(changed) or "base"
+        return ", ".join(f"{k}={v}" for k, v in setting.items())
+
     for name, cost, error in on_front:
-        axes.annotate(name.replace("_", ", "), (cost, error),
-                      textcoords="offset points", xytext=(5, 3), fontsize=7,
-                      color="C3")
+        axes.annotate(label(name), (cost, error), textcoords="offset points",
+                      xytext=(5, 3), fontsize=7, color="C3")
     for target in ERROR_TARGETS:
         axes.axhline(target, color="0.85", linewidth=0.8, zorder=0)
     axes.set_xlabel(f"wall time [s] ({args.ranks} rank(s))")
     axes.set_ylabel(f"error ({measure_name})")
-    axes.set_title(args.title or os.path.basename(args.scene))
+    axes.set_title(args.title or os.path.basename(args.scene), fontsize=9)
     axes.grid(True, which="both", linewidth=0.3)
     axes.legend()
     figure.tight_layout()
