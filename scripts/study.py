@@ -513,7 +513,9 @@ def write_outputs(args, records, source):
                 [f"{r['errors'][q]:.6e}" if q in (r["errors"] or {}) else ""
                  for q in quantities])
 
-    paths = ", ".join(f"{k['name']} = `{k['path']}`" for k in args.knobs)
+    paths = ", ".join(f"{k['name']} = `{k['path']}`" if k["path"] != "-"
+                      else f"{k['name']} (in the --set templates)"
+                      for k in args.knobs)
     lines = [
         f"Scene `{args.scene}`; knobs {paths} ({args.mode}); "
         f"{args.ranks} rank(s) per run, {args.jobs} run(s) at once.",
