@@ -103,25 +103,20 @@ case "$example" in
       --set "Output/Write VTU = false" --set "Output/Screen = quiet")
     # The paper's 1 m box with the crack half a cell from the node rows at
     # every dx, as Sneddon's check needs.
-    study ex3 "${ex3[@]}" \
-      --set "Geometry/Lower left corner = -0.5, {-0.5 - dx/2}" \
-      --set "Geometry/Upper right corner = 0.5, {0.5 - dx/2}" \
-      --knob dx "Geometry/Grid spacing dx" 0.01 0.005 0.0025 \
-      --knob m "Peridynamics/Horizon ratio m" 3 4 6 \
-      --knob quadrature "Peridynamics/Volume correction" "none" \
-        "partial volume" \
-      --measure half_opening/sneddon --baseline "dx=0.01,m=3,quadrature=none" \
+    ex3_grid=("${ex3[@]}"
+      --set "Geometry/Lower left corner = -0.5, {-0.5 - dx/2}"
+      --set "Geometry/Upper right corner = 0.5, {0.5 - dx/2}"
+      --knob dx "Geometry/Grid spacing dx" 0.01 0.005 0.0025
+      --knob m "Peridynamics/Horizon ratio m" 3 4 6
+      --knob quadrature "Peridynamics/Volume correction" "none"
+        "partial volume"
+      --baseline "dx=0.01,m=3,quadrature=none")
+    study ex3 "${ex3_grid[@]}" --measure half_opening/sneddon \
       --title "Ex. 3 (Sneddon's opening at 30 MPa): max |u/u_S - 1|, |x| <= 0.8 l_c"
     # The same runs' first-break estimate (30 MPa s_c/s_max: the solid is
     # linear until a bond breaks) against Griffith's 62.98 MPa.
-    RUNS=ex3 study ex3_first_break "${ex3[@]}" \
-      --set "Geometry/Lower left corner = -0.5, {-0.5 - dx/2}" \
-      --set "Geometry/Upper right corner = 0.5, {0.5 - dx/2}" \
-      --knob dx "Geometry/Grid spacing dx" 0.01 0.005 0.0025 \
-      --knob m "Peridynamics/Horizon ratio m" 3 4 6 \
-      --knob quadrature "Peridynamics/Volume correction" "none" \
-        "partial volume" \
-      --measure first_break_estimate --baseline "dx=0.01,m=3,quadrature=none" \
+    RUNS=ex3 study ex3_first_break "${ex3_grid[@]}" \
+      --measure first_break_estimate \
       --title "Ex. 3: the first-break pressure against Griffith's"
     # The solid's solver and its tolerance on the mesh-1 scene.
     study ex3_solver "${ex3[@]}" \
