@@ -7,7 +7,7 @@
 #   Ex. 5 cases 1-3 and Ex. 6 at dx = 0.02 m: scripts/verify_fluid_driven.sh
 #          with and without CRITICAL_STRETCH=paper (12 runs, two at a time).
 # Then scripts/compare_critical_stretch.py puts the two side by side:
-# doc/paper_critical_stretch_table.md. About 25 minutes on 2 cores.
+# doc/paper_critical_stretch_table.md. About 8 minutes on 2 cores (2026-12-22).
 # Usage (after scripts/hfpd.sh builds hfpd):
 #   bash scripts/verify_paper_critical_stretch.sh
 set -euo pipefail
