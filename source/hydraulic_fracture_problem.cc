@@ -233,9 +233,11 @@ namespace hfpd
       start != RunStart::fresh && resume_from_checkpoint(time);
     auto columns = kind->statistics_columns();
     if (scene.grows_zone() && quasi_static)
-      columns.insert(columns.end(), {"pd_nodes", "pd_nodes_switched"});
-    if (scene.grows_zone() && quasi_static && scene.zone_growth_remeshing)
-      columns.push_back("vertices");
+      {
+        columns.insert(columns.end(), {"pd_nodes", "pd_nodes_switched"});
+        if (scene.zone_growth_remeshing)
+          columns.push_back("vertices");
+      }
     output->open(prm_handler, columns, check != nullptr);
     // A checkpoint of an earlier run must not be resumed with this run's
     // files.
@@ -506,6 +508,8 @@ namespace hfpd
             "Timing and Write VTU may change; run without --resume to start "
             "again.");
       }
+    // Read back by setup(), before the mesh is made: loading leaves the
+    // scene's as they are.
     auto extensions = scene.growth_region_extensions();
     checkpoint.boxes("scene/growth region extensions", extensions);
     time.serialize(checkpoint);

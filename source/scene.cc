@@ -549,26 +549,15 @@ namespace hfpd
   std::vector<std::pair<Point<dim>, Point<dim>>>
   Scene<dim>::widened_zone(const double extra) const
   {
+    Tensor<1, dim> around;
+    for (unsigned int d = 0; d < dim; ++d)
+      around[d] = extra;
     std::vector<std::pair<Point<dim>, Point<dim>>> region;
-    for (auto [low, high] : pd_zone)
-      {
-        for (unsigned int d = 0; d < dim; ++d)
-          {
-            const double width = zone_growth_margin[d] + extra;
-            low[d]             = std::max(lower_left[d], low[d] - width);
-            high[d]            = std::min(upper_right[d], high[d] + width);
-          }
-        region.emplace_back(low, high);
-      }
-    for (auto [low, high] : added_growth_region)
-      {
-        for (unsigned int d = 0; d < dim; ++d)
-          {
-            low[d]  = std::max(lower_left[d], low[d] - extra);
-            high[d] = std::min(upper_right[d], high[d] + extra);
-          }
-        region.emplace_back(low, high);
-      }
+    for (const auto &[low, high] : pd_zone)
+      region.push_back(widened(low, high, zone_growth_margin + around));
+    // The added boxes hold their margin already.
+    for (const auto &[low, high] : added_growth_region)
+      region.push_back(widened(low, high, around));
     return region;
   }
 

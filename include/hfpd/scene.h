@@ -130,6 +130,19 @@ namespace hfpd
       return added_growth_region;
     }
 
+    /// The box [@p low, @p high] widened by @p width[d] on both sides along
+    /// each axis d, clipped to the domain.
+    std::pair<Point<dim>, Point<dim>>
+    widened(Point<dim> low, Point<dim> high, const Tensor<1, dim> &width) const
+    {
+      for (unsigned int d = 0; d < dim; ++d)
+        {
+          low[d]  = std::max(lower_left[d], low[d] - width[d]);
+          high[d] = std::min(upper_right[d], high[d] + width[d]);
+        }
+      return {low, high};
+    }
+
     /// Whether @p p lies in one of @p boxes (two opposite corners, lower
     /// first), each widened by @p tolerance.
     static bool

@@ -118,15 +118,12 @@ namespace hfpd
                                    const unsigned int         step,
                                    const double               t)
   {
-    const auto &scene    = solid.scene_of();
-    const auto  box_near = [&](const Point<dim> &c) {
-      Box box;
-      for (unsigned int d = 0; d < dim; ++d)
-        {
-          box.first[d]  = std::max(scene.lower_left[d], c[d] - half_width);
-          box.second[d] = std::min(scene.upper_right[d], c[d] + half_width);
-        }
-      return box;
+    const auto    &scene = solid.scene_of();
+    Tensor<1, dim> half_widths;
+    for (unsigned int d = 0; d < dim; ++d)
+      half_widths[d] = half_width;
+    const auto box_near = [&](const Point<dim> &c) {
+      return scene.widened(c, c, half_widths);
     };
     const auto not_peridynamic = [&](const Point<dim> &p) {
       return !is_peridynamic(p);
@@ -215,14 +212,10 @@ namespace hfpd
   {
     const auto &scene = solid.scene_of();
     // Widened by @p share of the margin on every side, clipped.
-    const auto widened = [&](Box box, const double share) {
-      for (unsigned int d = 0; d < dim; ++d)
-        {
-          const double w = share * scene.zone_growth_margin[d];
-          box.first[d]   = std::max(scene.lower_left[d], box.first[d] - w);
-          box.second[d]  = std::min(scene.upper_right[d], box.second[d] + w);
-        }
-      return box;
+    const auto widened = [&](const Box &box, const double share) {
+      return scene.widened(box.first,
+                           box.second,
+                           share * scene.zone_growth_margin);
     };
     const double tolerance = 1e-8 * scene.dx;
     const auto   outside   = [&](const Point<dim> &p) {
