@@ -16,6 +16,7 @@
 #include <deal.II/base/utilities.h>
 
 #include <hfpd/coupling/crack_aperture.h>
+#include <hfpd/coupling/crack_cut_cells.h>
 #include <hfpd/hydraulic_fracture_problem.h>
 #include <hfpd/memory_estimate.h>
 #include <hfpd/peridynamics/peridynamic_zone_growth.h>
@@ -106,6 +107,10 @@ namespace hfpd
         node_damage.reinit(flow.dof_handler().locally_owned_dofs(),
                            flow.locally_relevant_dofs(),
                            comm);
+        if (coupling.counts_cut_cells())
+          node_cut_masks.reinit(flow.dof_handler().locally_owned_dofs(),
+                                flow.locally_relevant_dofs(),
+                                comm);
         update_damage_field();
       }
     if (mechanics)
@@ -129,10 +134,12 @@ namespace hfpd
       node_aperture.reinit(flow.dof_handler().locally_owned_dofs(),
                            flow.locally_relevant_dofs(),
                            comm);
+    coupling.set_holes(scene.holes);
     properties_changed =
       coupling.update(flow.dof_handler(),
                       solid ? &node_damage : nullptr,
-                      node_aperture.size() ? &node_aperture : nullptr);
+                      node_aperture.size() ? &node_aperture : nullptr,
+                      node_cut_masks.size() ? &node_cut_masks : nullptr);
     output = std::make_unique<RunOutput<dim>>(*fields);
     if (check)
       check->setup(*fields);
@@ -154,6 +161,13 @@ namespace hfpd
     solid->copy_damage_to(owned);
     owned.compress(VectorOperation::insert);
     node_damage = owned;
+    if (node_cut_masks.size())
+      {
+        owned = 0;
+        compute_broken_neighbour_masks(*solid, scene.dx, owned);
+        owned.compress(VectorOperation::insert);
+        node_cut_masks = owned;
+      }
   }
 
   // @sect4{Damage and aperture to element properties}
@@ -187,7 +201,8 @@ namespace hfpd
     properties_changed =
       coupling.update(flow.dof_handler(),
                       &node_damage,
-                      node_aperture.size() ? &node_aperture : nullptr);
+                      node_aperture.size() ? &node_aperture : nullptr,
+                      node_cut_masks.size() ? &node_cut_masks : nullptr);
   }
 
   // @sect4{What every step records}

@@ -132,6 +132,18 @@ namespace hfpd
              "(doc/stability.md).";
         warnings.push_back(s.str());
       }
+
+    if (dim == 3 && solves_solid && prm.scene.kind == "fluid driven" &&
+        prm.fracture.crack_volume_coupling == CrackVolumeCoupling::opening)
+      warnings.push_back(
+        "'Fracture flow/Crack volume coupling' = opening in 3D: a planar "
+        "crack's fracture zone stops short of its edge and its transition "
+        "cells count the rock's compression beside it, so the flow takes up "
+        "too little of the crack's opening (on tests/scenes/"
+        "penny_injection_small.prm the crack's faces enclose 1.4 times the "
+        "injected volume, against 1.02 with 'cut cells'). 'cut cells' counts "
+        "it in the one layer of cells the crack cuts (doc/theory.md "
+        "section 7).");
     return warnings;
   }
 

@@ -75,6 +75,34 @@ namespace hfpd
       return (a + s * d).norm() < radius * (1 - 1e-10);
     }
 
+    /// The share of the axis-aligned box [@p low, @p high] (a cell) inside
+    /// the hole, sampled at 8^dim points; 0 or 1 without sampling where
+    /// the box lies wholly outside or inside.
+    double
+    volume_fraction(const Point<dim> &low, const Point<dim> &high) const
+    {
+      const Point<dim> mid       = 0.5 * (low + high);
+      const double     half_diag = 0.5 * low.distance(high);
+      const double     r         = distance(mid);
+      if (r >= radius + half_diag)
+        return 0.;
+      if (r + half_diag <= radius)
+        return 1.;
+      constexpr unsigned int n      = 8;
+      unsigned int           inside = 0, total = 1;
+      for (unsigned int d = 0; d < dim; ++d)
+        total *= n;
+      for (unsigned int k = 0; k < total; ++k)
+        {
+          Point<dim>   x;
+          unsigned int rest = k;
+          for (unsigned int d = 0; d < dim; ++d, rest /= n)
+            x[d] = low[d] + (rest % n + 0.5) / n * (high[d] - low[d]);
+          inside += contains(x);
+        }
+      return double(inside) / total;
+    }
+
     /// The hole's bounding box within the domain [@p low, @p high] (a
     /// cylinder runs through it along its axis).
     std::pair<Point<dim>, Point<dim>>

@@ -154,10 +154,13 @@ namespace hfpd
     std::unique_ptr<QuasiStaticSolver<dim>>   quasi_static;
     TrilinosWrappers::MPI::Vector             node_damage;   // ghosted
     TrilinosWrappers::MPI::Vector             node_aperture; // ghosted
-    bool                                      properties_changed = true;
-    int                                       stop_signal        = 0;
-    std::unique_ptr<SceneFields<dim>>         fields;
-    std::unique_ptr<RunOutput<dim>>           output;
+    /// The nodes' broken neighbour bonds, with 'Crack volume coupling = cut
+    /// cells' (crack_cut_cells.h); ghosted.
+    TrilinosWrappers::MPI::Vector     node_cut_masks;
+    bool                              properties_changed = true;
+    int                               stop_signal        = 0;
+    std::unique_ptr<SceneFields<dim>> fields;
+    std::unique_ptr<RunOutput<dim>>   output;
   };
 
   /// Runs the scene of @p prm from t = 0 (or, with @p resume, from the

@@ -1,3 +1,4 @@
+#include <hfpd/coupling/crack_cut_cells.h>
 #include <hfpd/coupling/damage_permeability_coupling.h>
 #include <hfpd/errors.h>
 
@@ -11,9 +12,12 @@ namespace hfpd
     : c1(prm.fracture.c1)
     , c2(prm.fracture.c2)
     , aperture(prm.fracture.aperture)
+    , hole_permeability(prm.fracture.hole_permeability)
     , from_bonds(prm.fracture.aperture_model == ApertureModel::from_bonds)
     , crack_volume(prm.fracture.crack_volume_coupling ==
                    CrackVolumeCoupling::opening)
+    , cut_cells(prm.fracture.crack_volume_coupling ==
+                CrackVolumeCoupling::cut_cells)
     , law(PermeabilityLaw::create(prm.fracture.permeability_law))
   {
     const auto  &m     = prm.material;
@@ -91,7 +95,8 @@ namespace hfpd
   ElementProperties
   DamagePermeabilityCoupling<dim>::properties(const double phi,
                                               const double a,
-                                              const double h) const
+                                              const double h,
+                                              const bool   cut) const
   {
     ElementProperties p;
     p.damage           = phi;
@@ -105,9 +110,15 @@ namespace hfpd
     p.storage = chi_r * r.storage + p.chi_f * fracture_storage(a, h);
     // The crack is filled with fluid, alpha_f = 1; without its volume in
     // the balance (the paper's choice), the fracture zone has none.
-    p.biot     = p.zone == Zone::fracture && !crack_volume ?
-                   0. :
-                   chi_r * r.biot + p.chi_f * 1.;
+    p.biot        = p.zone == Zone::fracture && !crack_volume ?
+                      0. :
+                      chi_r * r.biot + p.chi_f * 1.;
+    p.crack_share = p.chi_f;
+    if (cut_cells)
+      {
+        p.biot        = cut ? 1. : r.biot;
+        p.crack_share = cut ? 1. : 0.;
+      }
     p.porosity = chi_r * r.porosity + p.chi_f * 1.;
     return p;
   }
@@ -117,8 +128,11 @@ namespace hfpd
   DamagePermeabilityCoupling<dim>::update(
     const DoFHandler<dim>               &node_dofs,
     const TrilinosWrappers::MPI::Vector *node_damage,
-    const TrilinosWrappers::MPI::Vector *node_aperture)
+    const TrilinosWrappers::MPI::Vector *node_aperture,
+    const TrilinosWrappers::MPI::Vector *node_cut_masks)
   {
+    Assert(!cut_cells || node_cut_masks || !node_damage,
+           ExcMessage("'cut cells' needs the nodes' broken-bond masks"));
     const auto &tria = node_dofs.get_triangulation();
     // The first call, or a new mesh, always counts as a change.
     bool changed = cells.size() != tria.n_active_cells();
@@ -148,11 +162,36 @@ namespace hfpd
                 sum += (*node_aperture)[dof];
               a = std::max(aperture, sum / dofs.size());
             }
-          const ElementProperties p =
-            properties(phi, a, cell->minimum_vertex_distance());
+          bool cut = false;
+          if (cut_cells && node_cut_masks)
+            {
+              std::vector<double> masks(dofs.size());
+              for (unsigned int v = 0; v < dofs.size(); ++v)
+                masks[v] = (*node_cut_masks)[dofs[v]];
+              cut = cell_is_cut<dim>(masks);
+            }
+          const double h = cell->minimum_vertex_distance();
+          // The share of the cell that is a hole's fluid (the cells are
+          // axis-aligned: vertex 0 and the last span them).
+          double in_hole = 0;
+          for (const auto &hole : hole_list)
+            in_hole +=
+              hole.volume_fraction(cell->vertex(0),
+                                   cell->vertex(
+                                     GeometryInfo<dim>::vertices_per_cell - 1));
+          in_hole             = std::min(1., in_hole);
+          ElementProperties p = in_hole > 0 ? properties(1., h, h, true) :
+                                              properties(phi, a, h, cut);
+          if (in_hole > 0)
+            {
+              p.permeability =
+                std::max(hole_permeability, reservoir_properties.permeability);
+              p.storage = in_hole * fluid_storage +
+                          (1 - in_hole) * reservoir_properties.storage;
+            }
           ElementProperties &old = cells[cell->active_cell_index()];
           changed = changed || old.permeability != p.permeability ||
-                    old.storage != p.storage;
+                    old.storage != p.storage || old.biot != p.biot;
           old = p;
         }
     // Every rank must take the same decision (rebuild the matrix or not).

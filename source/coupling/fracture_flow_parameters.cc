@@ -37,6 +37,18 @@ namespace hfpd
       "'Aperture a'). Needs a moving skeleton (not 'flow only').",
       SelectionNames<ApertureModel>{{ApertureModel::given, "given"},
                                     {ApertureModel::from_bonds, "from bonds"}});
+    prm.add_parameter(
+      "Hole permeability",
+      hole_permeability,
+      "Permeability of the cells that reach into a hole "
+      "('Geometry/Holes') [m^2]: they hold its fluid, so high enough that the hole's "
+      "pressure is one over a step (its diffusion time a^2 mu S/k far below "
+      "the step, S the fluid's and the fixed-stress storage), but not so "
+      "high that the flow's CG loses precision against a tight rock (on "
+      "prm/wellbore_injection.prm 1e-10 does; 1e-14 leaves the wall's "
+      "pressure 10 % below the centre's). Their storage is f/K_w + (1 - f) "
+      "s_r, f the cell's share in the hole, and their Biot coefficient 1.",
+      Double(0));
     prm.add_parameter("Damage threshold c1",
                       c1,
                       "Elements with damage <= c1 are reservoir (paper "
@@ -58,11 +70,17 @@ namespace hfpd
       "int div(du) over the cell, in the fluid's mass balance. 'none "
       "(paper)': the paper's choice after its Eq. 3.1.9, no volumetric "
       "coupling in fracture-zone cells; the crack's opening then takes no "
-      "fluid, which is the paper's Ex. 5 and 6 as published. Either way the "
-      "fluid pushes the crack faces with its full pressure (the PD pore "
-      "force on broken bonds).",
+      "fluid, which is the paper's Ex. 5 and 6 as published. 'cut cells': "
+      "the Biot coefficient is 1 in the cells a crack cuts (a bond between "
+      "two of the cell's vertices is broken) and the rock's alpha_r in every "
+      "other cell, whatever its zone: one layer of cells whose faces are the "
+      "crack's, which the zones do not give in 3D (a planar crack's fracture "
+      "zone stops short of its edge, and its transition cells count the "
+      "rock's compression beside it). Each way the fluid pushes the crack "
+      "faces with its full pressure (the PD pore force on broken bonds).",
       SelectionNames<CrackVolumeCoupling>{
         {CrackVolumeCoupling::opening, "opening"},
+        {CrackVolumeCoupling::cut_cells, "cut cells"},
         {CrackVolumeCoupling::none, "none (paper)"}});
     prm.leave_subsection();
   }

@@ -16,8 +16,19 @@ namespace hfpd
     const DamagePermeabilityCoupling<dim>           &coupling,
     const Point<dim>                                &lower_left,
     const double                                     dx,
-    const bool                                       with_transition)
+    const Cells                                      cells)
   {
+    const auto counts = [&](const ElementProperties &e) {
+      switch (cells)
+        {
+          case Cells::fracture:
+            return e.zone == Zone::fracture;
+          case Cells::fracture_and_transition:
+            return e.zone != Zone::reservoir;
+          default:
+            return e.crack_share == 1.;
+        }
+    };
     using Index         = std::array<int, dim>;
     const auto index_of = [&](const Point<dim> &x) {
       Index i;
@@ -31,9 +42,7 @@ namespace hfpd
     std::vector<int> local;
     for (const auto &cell : tria.active_cell_iterators())
       if (cell->is_locally_owned() &&
-          (coupling[cell->active_cell_index()].zone == Zone::fracture ||
-           (with_transition &&
-            coupling[cell->active_cell_index()].zone == Zone::transition)))
+          counts(coupling[cell->active_cell_index()]))
         {
           const Index i = index_of(cell->center());
           local.insert(local.end(), i.begin(), i.end());

@@ -251,8 +251,8 @@ namespace hfpd
     // opening (3 % of the sealed crack's volume at dx = 0.01).
     const double h     = std::pow(cell->measure(), 1. / dim);
     const double alpha = BiotCouplingMatrix<dim>::biot_coefficient(element);
-    return stabilisation_compliance * (1 - element.chi_f) * alpha * alpha * h *
-           h;
+    return stabilisation_compliance * (1 - element.crack_share) * alpha *
+           alpha * h * h;
   }
 
   template <int dim>
@@ -263,7 +263,7 @@ namespace hfpd
       return 0;
     const double alpha = BiotCouplingMatrix<dim>::biot_coefficient(element);
     return fixed_stress_compliance * alpha * alpha +
-           element.chi_f * fixed_stress_crack_compliance;
+           element.crack_share * fixed_stress_crack_compliance;
   }
 
   template <int dim>

@@ -193,7 +193,7 @@ namespace hfpd
             state.mouth_opening +=
               (at_mouth[1] - at_mouth[0]) * mouth_normal[d];
           }
-        cluster                   = cluster_around_inlet(false);
+        cluster                   = cluster_around_inlet(Cluster::fracture);
         const double max_aperture = fields->node_aperture.size() ?
                                       fields->node_aperture.linfty_norm() :
                                       0.;
@@ -318,10 +318,12 @@ namespace hfpd
         return opening_volume->volume(u, lower, upper);
       }
 
-      /// The cluster of fracture (and @p with_transition transition) cells
-      /// around the injection point, in the zones as they are now.
+      using Cluster = typename FractureZoneCluster<dim>::Cells;
+
+      /// The cluster of @p cells around the injection point, in the zones
+      /// as they are now.
       FractureZoneCluster<dim>
-      cluster_around_inlet(const bool with_transition) const
+      cluster_around_inlet(const Cluster cells) const
       {
         const auto &scene = fields->scene;
         return FractureZoneCluster<dim>::around(scene.sources.front().location,
@@ -329,7 +331,7 @@ namespace hfpd
                                                 fields->coupling,
                                                 scene.lower_left,
                                                 scene.dx,
-                                                with_transition);
+                                                cells);
       }
 
       /// The crack's opening volume per unit pressure over its fracture
@@ -342,7 +344,7 @@ namespace hfpd
       crack_compliance() const
       {
         const auto &scene    = fields->scene;
-        const auto  fracture = cluster_around_inlet(false);
+        const auto  fracture = cluster_around_inlet(Cluster::crack);
         if (fracture.n_cells == 0)
           return 0.;
         const double E_prime = plane_strain_modulus(prm.material);
@@ -362,8 +364,9 @@ namespace hfpd
       double
       crack_radius() const
       {
-        const auto &scene   = fields->scene;
-        const auto  damaged = cluster_around_inlet(true);
+        const auto &scene = fields->scene;
+        const auto  damaged =
+          cluster_around_inlet(Cluster::fracture_and_transition);
         if (damaged.centres.empty())
           return 0.;
         const double dx    = scene.dx;

@@ -12,6 +12,13 @@
 // the scene chooses. Each ring of nodes one dx wide around the hole is
 // compared by its mean radial displacement; the first ring is the wall,
 // where PD's surface effect sits.
+//
+// In the fluid-driven kind the hole is a sealed wellbore filled at the
+// constant rate Q0 from its centre: p is the injection pressure, and the
+// injected volume Q0 t is the hole's growth plus the compression of its
+// fluid, Q0 t = p (C + V/K_w), C = dV/dp = 2 pi a u_L(a)/p per unit length
+// (4 pi a^2 u_L(a)/p for the sphere), V = pi a^2 (4/3 pi a^3), so the
+// injection pressure is compared with Q0 t/(C + V/K_w) as well.
 #include <hfpd/elastic_moduli.h>
 #include <hfpd/errors.h>
 #include <hfpd/number_list.h>
@@ -34,10 +41,12 @@ namespace hfpd
         , prm(prm)
       {
         const std::string entry = "entry 'Verification/Exact solution' = lame";
-        if (prm.scene.kind != "pressure driven")
+        injected                = prm.scene.kind == "fluid driven";
+        if (!injected && prm.scene.kind != "pressure driven")
           throw InputError(entry + " needs 'Scene/Kind' = pressure driven "
                                    "(the hole's pressure is 'Pressure "
-                                   "driven/Crack pressure').");
+                                   "driven/Crack pressure') or fluid driven "
+                                   "(fluid injected into the hole).");
         if (scene.holes.size() != 1 || !scene.initial_cracks.empty() ||
             !scene.natural_cracks.empty() ||
             !scene.initial_planar_cracks.empty() ||
@@ -52,7 +61,23 @@ namespace hfpd
                            "0, 1); it is " +
                            hole.describe() + ".");
         sphere = dim == 3 && !hole.is_cylinder();
-        b      = prm.verification.outer_radius;
+        if (injected)
+          {
+            Q0 = this->require_constant_injection(scene,
+                                                  prm,
+                                                  entry,
+                                                  "the hole's centre");
+            if (!hole.contains(scene.sources.front().location))
+              throw InputError(entry +
+                               ": the injection point must lie in the "
+                               "hole (" +
+                               hole.describe() + ").");
+            // A cylinder through the box: its length along z.
+            length = sphere || dim == 2 ?
+                       1. :
+                       scene.upper_right[dim - 1] - scene.lower_left[dim - 1];
+          }
+        b = prm.verification.outer_radius;
         if (b > 0 && b <= hole.radius)
           throw InputError("entry 'Verification/Outer radius' = " +
                            number_text(b) + " must exceed the hole's radius (" +
@@ -88,13 +113,15 @@ namespace hfpd
       void
       after_step(const TimeGrid &time,
                  const double,
-                 const StepResult<dim> &,
-                 CsvFile &csv) override
+                 const StepResult<dim> &result,
+                 CsvFile               &csv) override
       {
         if (!time.is_at_any(prm.verification.check_times))
           return;
-        const double t     = time.current();
-        const double p     = scene.crack_pressure->value(Point<1>(t));
+        const double t = time.current();
+        const double p =
+          injected ? this->columns_by_name(result).at("injection_pressure") :
+                     scene.crack_pressure->value(Point<1>(t));
         const double a     = hole.radius;
         const double dx    = scene.dx;
         const auto  &solid = *fields->solid;
@@ -125,7 +152,13 @@ namespace hfpd
             sums[5 * k + 4] += 1;
           }
         Utilities::MPI::sum(sums, solid.communicator(), sums);
-        Check check{t, p, 0, 0, 0, 0, 0};
+        Check check{t, p, 0, 0, 0, 0, 0, 0};
+        if (injected)
+          {
+            check.p_reference = injection_pressure(t);
+            csv.row("injection_pressure",
+                    this->comparison_row(hole.centre, t, p, check.p_reference));
+          }
         for (unsigned int k = 0; k < n_rings; ++k)
           {
             const double n = sums[5 * k + 4];
@@ -172,9 +205,24 @@ namespace hfpd
           << (scene.hole_load_correction ? ", corrected to 1" :
                                            " (not corrected)")
           << "\n";
+        if (injected)
+          o << "  a sealed hole filled at Q0 = " << Q0 << " m^" << dim << "/s"
+            << (dim == 3 && !sphere ?
+                  " (a cylinder of length " + number_text(length) + " m)" :
+                  "")
+            << ": p against Q0 t/(C + V/K_w), C = " << std::scientific
+            << std::setprecision(4) << compliance()
+            << ", V/K_w = " << fluid_volume() / prm.material.fluid_bulk_modulus
+            << std::defaultfloat << "\n";
         for (const auto &c : checks)
           {
             const double wall = c.wall_computed / c.wall_reference - 1;
+            if (injected)
+              o << std::fixed << std::setprecision(3) << "  t = " << c.t
+                << " s: p_inj " << 1e-6 * c.p << " MPa, Q0 t/(C + V/K_w) "
+                << 1e-6 * c.p_reference << " MPa, " << std::showpos
+                << std::setprecision(2) << 100 * (c.p / c.p_reference - 1)
+                << std::noshowpos << " %\n";
             o << std::fixed << std::setprecision(3) << "  p = " << 1e-6 * c.p
               << " MPa (t = " << c.t
               << " s): wall (mean r = " << std::setprecision(4) << c.wall_radius
@@ -202,8 +250,36 @@ namespace hfpd
       struct Check
       {
         double t, p, wall_radius, wall_computed, wall_reference, interior_error,
-          tangential;
+          tangential, p_reference;
       };
+
+      /// dV/dp of the hole (per 'length' of a cylinder).
+      double
+      compliance() const
+      {
+        const double a = hole.radius, u_a = radial_displacement(a, 1.);
+        return (sphere ? 4 * numbers::PI * a * a :
+                         2 * numbers::PI * a * length) *
+               u_a;
+      }
+
+      /// The hole's volume, all of it fluid.
+      double
+      fluid_volume() const
+      {
+        const double a = hole.radius;
+        return sphere ? 4. / 3 * numbers::PI * a * a * a :
+                        numbers::PI * a * a * length;
+      }
+
+      /// The sealed hole's pressure at @p t: Q0 t = p (C + V/K_w).
+      double
+      injection_pressure(const double t) const
+      {
+        return Q0 * t /
+               (compliance() +
+                fluid_volume() / prm.material.fluid_bulk_modulus);
+      }
 
       /// Lamé's radial displacement at @p r under the pressure @p p.
       double
@@ -227,6 +303,9 @@ namespace hfpd
       const SceneFields<dim> *fields = nullptr;
       Hole<dim>               hole;
       bool                    sphere = false;
+      /// Fluid-driven: fluid injected at the rate Q0 into the hole.
+      bool               injected = false;
+      double             Q0 = 0, length = 1;
       double             b = 0, mu = 0, lambda = 0, r_max = 0, wall_load = 1;
       std::vector<Check> checks;
     };

@@ -13,6 +13,7 @@
 #include <deal.II/lac/trilinos_vector.h>
 
 #include <hfpd/coupling/permeability_law.h>
+#include <hfpd/hole.h>
 #include <hfpd/parameters.h>
 
 #include <algorithm>
@@ -41,6 +42,10 @@ namespace hfpd
     double storage      = 0; // [1/Pa]
     double biot         = 0;
     double porosity     = 0;
+    /// The share of the volumetric term that is the crack's opening rather
+    /// than the rock's strain: chi_f, or with 'Crack volume coupling = cut
+    /// cells' 1 in a cut cell (crack_cut_cells.h) and 0 elsewhere.
+    double crack_share = 0;
   };
 
   /// Properties of one zone, the end points of the interpolation.
@@ -68,16 +73,42 @@ namespace hfpd
     /// Interpolated properties for element damage phi, aperture a and
     /// element width h.
     ElementProperties
-    properties(const double phi, const double aperture, const double h) const;
+    properties(const double phi,
+               const double aperture,
+               const double h,
+               const bool   cut = false) const;
 
     /// Recompute every locally owned cell's properties from the ghosted Q1
     /// node-damage field (zero damage everywhere if @p node_damage is null)
     /// and, with 'Aperture model = from bonds', the ghosted node apertures
-    /// @p node_aperture. Returns whether anything changed.
+    /// @p node_aperture, and with 'Crack volume coupling = cut cells' the
+    /// ghosted masks of broken neighbour bonds @p node_cut_masks
+    /// (compute_broken_neighbour_masks). Returns whether anything changed.
     bool
     update(const DoFHandler<dim>               &node_dofs,
            const TrilinosWrappers::MPI::Vector *node_damage,
-           const TrilinosWrappers::MPI::Vector *node_aperture = nullptr);
+           const TrilinosWrappers::MPI::Vector *node_aperture  = nullptr,
+           const TrilinosWrappers::MPI::Vector *node_cut_masks = nullptr);
+
+    /// The holes ('Geometry/Holes'): a cell that reaches into one holds
+    /// its fluid (damage 1, aperture h, 'Hole permeability', the crack's
+    /// Biot coefficient 1, and the storage f/K_w + (1 - f) s_r of its share
+    /// f in the hole), so that fluid injected into a hole fills it at one
+    /// pressure, its volume pi a^2 K_w per pascal, and its wall's motion
+    /// takes up the rest.
+    void
+    set_holes(const std::vector<Hole<dim>> &holes)
+    {
+      hole_list = holes;
+    }
+
+    /// Whether the crack's volume is counted in the cells it cuts ('Crack
+    /// volume coupling = cut cells'), which needs the masks in update().
+    bool
+    counts_cut_cells() const
+    {
+      return cut_cells;
+    }
 
     /// Whether the aperture comes from the broken bonds (Algorithm 1).
     bool
@@ -128,13 +159,17 @@ namespace hfpd
   private:
     double c1, c2;
     double aperture;
+    double hole_permeability;
     bool   from_bonds;
     /// 'Crack volume coupling = opening': alpha = 1 in the fracture zone.
-    bool                             crack_volume;
+    bool crack_volume;
+    /// 'Crack volume coupling = cut cells': alpha = 1 in the cut cells.
+    bool                             cut_cells;
     ZoneProperties                   reservoir_properties;
     double                           fluid_storage; // 1/K_w
     std::unique_ptr<PermeabilityLaw> law;
     std::vector<ElementProperties>   cells;
+    std::vector<Hole<dim>>           hole_list;
   };
 } // namespace hfpd
 

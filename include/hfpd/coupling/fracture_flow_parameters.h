@@ -22,6 +22,7 @@ namespace hfpd
   enum class CrackVolumeCoupling
   {
     opening,
+    cut_cells,
     none
   };
 
@@ -33,6 +34,7 @@ namespace hfpd
     ApertureModel       aperture_model        = ApertureModel::given;
     double              c1                    = 0.2;
     double              c2                    = 0.35;
+    double              hole_permeability     = 1e-12;
     CrackVolumeCoupling crack_volume_coupling = CrackVolumeCoupling::opening;
 
     void

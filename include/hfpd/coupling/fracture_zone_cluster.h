@@ -28,6 +28,23 @@ namespace hfpd
   template <int dim>
   struct FractureZoneCluster
   {
+    /// Which cells a cluster gathers.
+    enum class Cells
+    {
+      /// the fracture zone's
+      fracture,
+      /// the fracture and transition zones': in 3D a planar crack's nodes
+      /// reach a damage of 0.38 only (m = 3: the share of a family beyond a
+      /// plane half a cell away), barely above c2 = 0.35, so that its
+      /// fracture zone stops short of its front, where half its crossing
+      /// bonds are broken (damage about c1 = 0.2)
+      fracture_and_transition,
+      /// those whose volumetric term is the crack's alone (crack_share 1):
+      /// the fracture zone's, or with 'Crack volume coupling = cut cells'
+      /// the cells the crack cuts
+      crack
+    };
+
     unsigned int n_cells = 0;
     double       length  = 0; // n_cells dx [m]
     /// Bounding box over the cluster's cells (their outer faces) [m].
@@ -39,18 +56,14 @@ namespace hfpd
     /// cell of @p seed (or, if that cell is not fracture, the nearest
     /// fracture cell within 2 dx). Empty (n_cells = 0, box at the seed) if
     /// there is none. A uniform grid of spacing @p dx from @p lower_left.
-    /// With @p with_transition the transition zone's cells count as well:
-    /// in 3D a planar crack's nodes reach a damage of 0.38 only (m = 3: the
-    /// share of a family beyond a plane half a cell away), barely above
-    /// c2 = 0.35, so that its fracture zone stops short of its front, where
-    /// half its crossing bonds are broken (damage about c1 = 0.2).
+    /// @p cells says which cells count (the fracture zone's, by default).
     static FractureZoneCluster
     around(const Point<dim>                                &seed,
            const parallel::distributed::Triangulation<dim> &tria,
            const DamagePermeabilityCoupling<dim>           &coupling,
            const Point<dim>                                &lower_left,
            const double                                     dx,
-           const bool with_transition = false);
+           const Cells cells = Cells::fracture);
 
     /// The x extent [min, max] of all fracture-zone cells over all ranks,
     /// to the outer faces of the outermost cells; (0, 0) if there is none.
