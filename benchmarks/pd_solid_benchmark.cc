@@ -66,17 +66,28 @@ namespace
     return Utilities::MPI::sum(1024 * kib, comm);
   }
 
-  /// The bonds of the owned nodes over all ranks. n_global_bonds() also
-  /// counts the families of the halo nodes (second copies of bonds owned
-  /// elsewhere) once setup(true) has built them, which inflates the count
-  /// on 2 ranks; the extra work those families cost dilatation() is paid
-  /// for in the throughput instead.
+  /// The bonds of the owned nodes over all ranks (each bond counted once per
+  /// end, as PeridynamicSolid::n_global_bonds() counts them).
   template <int dim>
   double
   global_bonds(const hfpd::PeridynamicSolid<dim> &solid)
   {
     return Utilities::MPI::sum<double>(
       solid.families().offsets[solid.n_owned_nodes()], comm);
+  }
+
+  /// The bonds that dilatation() visits over all ranks: those of every node
+  /// with a family, the halo nodes within delta of an owned node included
+  /// (second copies of bonds owned elsewhere). n_global_bonds() counts the
+  /// owned families only, so it cannot tell this number; the extra work of
+  /// the halo families is paid for in the throughput, which counts owned
+  /// bonds only.
+  template <int dim>
+  double
+  global_bonds_with_halo_families(const hfpd::PeridynamicSolid<dim> &solid)
+  {
+    return Utilities::MPI::sum<double>(
+      solid.families().offsets[solid.n_family_nodes()], comm);
   }
 
   /// The box [0,1]^dim with N nodes per side (dx = 1/(N-1)) and m = 3.
@@ -195,7 +206,7 @@ namespace
 
     const unsigned int ranks     = Utilities::MPI::n_mpi_processes(comm);
     const double       bonds     = global_bonds(solid);
-    const double       with_halo = solid.n_global_bonds();
+    const double       with_halo = global_bonds_with_halo_families(solid);
     const double       nodes     = solid.node_dof_handler().n_dofs();
     const double       gb_s      = ranks * 24. * length / t_triad / 1e9;
     if (root())
