@@ -41,6 +41,18 @@ if(NOT HFPD_MUMPS_INCLUDE OR NOT HFPD_DMUMPS)
     "On Debian 12: apt-get install libmumps-dev\n")
 endif()
 
+# The PD bond loops (osb_bond_kernels.cc, free of deal.II's headers) for the
+# building machine's vector instructions (AVX2, AVX-512): off by default, so
+# that a build runs on any x86-64; the loops give the same bits either way
+# (no fused multiply-add in that file, on or off).
+option(HFPD_NATIVE_ARCH "Compile the PD bond loops with -march=native" OFF)
+set(_kernel_options -ffp-contract=off)
+if(HFPD_NATIVE_ARCH)
+  list(APPEND _kernel_options -march=native)
+endif()
+set_source_files_properties(${CMAKE_SOURCE_DIR}/source/peridynamics/osb_bond_kernels.cc
+  PROPERTIES COMPILE_OPTIONS "${_kernel_options}")
+
 add_library(hfpd_lib SHARED ${HFPD_LIB_SOURCES})
 target_include_directories(hfpd_lib PUBLIC ${CMAKE_SOURCE_DIR}/include)
 target_include_directories(hfpd_lib SYSTEM PUBLIC ${HFPD_MUMPS_INCLUDE})

@@ -2,6 +2,7 @@
 #include <deal.II/base/parallel.h>
 
 #include <hfpd/peridynamics/finite_element_rows.h>
+#include <hfpd/peridynamics/osb_bond_kernels.h>
 #include <hfpd/peridynamics/osb_force_state.h>
 #include <hfpd/peridynamics/tangent_row_blocks.h>
 
@@ -49,6 +50,12 @@ namespace hfpd
     inv_m.resize(m.size());
     for (std::size_t i = 0; i < m.size(); ++i)
       inv_m[i] = m[i] > 0 ? 1. / m[i] : 0.;
+    layout.reinit(bonds, solid.n_owned_nodes());
+    using Record = osb_bond_kernels::Record<dim>;
+    records.resize(Record::size * solid.n_local_nodes(), 0.);
+    for (std::size_t i = 0; i < solid.n_local_nodes(); ++i)
+      for (unsigned int e = 0; e < dim; ++e)
+        records[Record::size * i + Record::position + e] = solid.position[i][e];
     update_peridynamic_nodes();
     update_broken_bonds();
   }
@@ -111,51 +118,63 @@ namespace hfpd
   void
   OsbForceState<dim>::update_broken_bonds()
   {
-    const auto &bonds = solid.families();
-    intact_weight.resize(bonds.n_bonds());
-    intact_pair_weight.resize(bonds.n_bonds());
+    const auto         &bonds = solid.families();
+    std::vector<double> weight(bonds.n_bonds()), stiffness(bonds.n_bonds());
     for (std::size_t i = 0; i < bonds.n_nodes(); ++i)
       for (auto k = bonds.offsets[i]; k < bonds.offsets[i + 1]; ++k)
         {
-          const double intact = bonds.broken[k] ? 0. : 1.;
-          const double length = solid.bond_length(i, k);
-          intact_weight[k]    = intact * bonds.weighted_volume[k];
-          intact_pair_weight[k] =
-            intact * bonds.weighted_volume[k] / (length * length);
+          const double      intact = bonds.broken[k] ? 0. : 1.;
+          const double      length = solid.bond_length(i, k);
+          const std::size_t j      = bonds.neighbour[k];
+          weight[k]                = intact * bonds.weighted_volume[k];
+          // Grouped as the force loop once multiplied them, so that its
+          // sums keep their bits.
+          stiffness[k] =
+            b * (inv_m[i] + inv_m[j]) *
+            (intact * bonds.weighted_volume[k] / (length * length));
         }
+    intact_weight    = layout.sliced(bonds, weight);
+    intact_stiffness = layout.sliced(bonds, stiffness);
   }
 
-  // The bond loops stream through the CSR arrays in node order; the
-  // neighbours' positions and displacements are close by in memory
-  // because the nodes are in cell (z-curve) order.
+  template <int dim>
+  void
+  OsbForceState<dim>::fill_records(const std::vector<double> &u,
+                                   const std::vector<double> *theta_m) const
+  {
+    using Record        = osb_bond_kernels::Record<dim>;
+    const std::size_t n = std::min(solid.n_local_nodes(), u.size() / dim);
+    for (std::size_t i = 0; i < n; ++i)
+      for (unsigned int e = 0; e < dim; ++e)
+        records[Record::size * i + Record::displacement + e] = u[dim * i + e];
+    if (Record::has_theta_over_m && theta_m)
+      for (std::size_t i = 0; i < theta_m->size(); ++i)
+        records[Record::size * i + Record::theta_over_m % Record::size] =
+          (*theta_m)[i];
+  }
+
+  // The bond loops run over chunks of the sliced layout in node order; the
+  // neighbours' records are close by in memory because the nodes are in
+  // cell (z-curve) order.
   template <int dim>
   void
   OsbForceState<dim>::dilatation(const std::vector<double> &u,
                                  std::vector<double>       &theta) const
   {
-    const auto &bonds = solid.families();
-    const auto &x     = solid.position;
     theta.resize(solid.n_family_nodes());
+    fill_records(u);
+    const osb_bond_kernels::Bonds kernel_bonds{layout,
+                                               records.data(),
+                                               intact_weight.data(),
+                                               nullptr};
     parallel::apply_to_subranges(
       0,
-      theta.size(),
+      layout.n_chunks(),
       [&](const std::size_t begin, const std::size_t end) {
-        for (std::size_t i = begin; i < end; ++i)
-          {
-            double sum = 0;
-            for (auto k = bonds.offsets[i]; k < bonds.offsets[i + 1]; ++k)
-              {
-                const std::size_t j      = bonds.neighbour[k];
-                double            xi_eta = 0;
-                for (unsigned int e = 0; e < dim; ++e)
-                  xi_eta +=
-                    (x[j][e] - x[i][e]) * (u[dim * j + e] - u[dim * i + e]);
-                sum += intact_weight[k] * xi_eta;
-              }
-            theta[i] = d * sum * inv_m[i];
-          }
+        osb_bond_kernels::dilatation<dim>(
+          kernel_bonds, begin, end, inv_m.data(), d, theta.data());
       },
-      2000);
+      2000 / SlicedBondLayout::width);
   }
 
   template <int dim>
@@ -164,45 +183,29 @@ namespace hfpd
                                      const std::vector<double> &theta,
                                      std::vector<double>       &force) const
   {
-    const auto       &bonds   = solid.families();
-    const auto       &x       = solid.position;
-    const auto       &V       = solid.volume;
-    const std::size_t n_owned = solid.n_owned_nodes();
-    force.resize(dim * n_owned);
+    force.resize(dim * solid.n_owned_nodes());
     theta_over_m.resize(theta.size());
     for (std::size_t i = 0; i < theta.size(); ++i)
       theta_over_m[i] = theta[i] * inv_m[i];
+    fill_records(u, &theta_over_m);
+    const osb_bond_kernels::Bonds kernel_bonds{layout,
+                                               records.data(),
+                                               intact_weight.data(),
+                                               theta_over_m.data()};
     parallel::apply_to_subranges(
       0,
-      n_owned,
+      layout.n_owned_chunks(),
       [&](const std::size_t begin, const std::size_t end) {
-        for (std::size_t i = begin; i < end; ++i)
-          {
-            if (!solid.peridynamic[i])
-              continue; // set by fe_rows below
-            const double inv_mi    = inv_m[i];
-            const double theta_m_i = theta_over_m[i];
-            double       f[dim]    = {};
-            for (auto k = bonds.offsets[i]; k < bonds.offsets[i + 1]; ++k)
-              {
-                const std::size_t j = bonds.neighbour[k];
-                double            xi[dim], xi_eta = 0;
-                for (unsigned int e = 0; e < dim; ++e)
-                  {
-                    xi[e] = x[j][e] - x[i][e];
-                    xi_eta += xi[e] * (u[dim * j + e] - u[dim * i + e]);
-                  }
-                const double s =
-                  b * (inv_mi + inv_m[j]) * intact_pair_weight[k] * xi_eta +
-                  c * (theta_m_i + theta_over_m[j]) * intact_weight[k];
-                for (unsigned int e = 0; e < dim; ++e)
-                  f[e] += s * xi[e];
-              }
-            for (unsigned int e = 0; e < dim; ++e)
-              force[dim * i + e] = V[i] * f[e];
-          }
+        osb_bond_kernels::internal_force<dim>(kernel_bonds,
+                                              begin,
+                                              end,
+                                              intact_stiffness.data(),
+                                              c,
+                                              solid.volume.data(),
+                                              solid.peridynamic.data(),
+                                              force.data());
       },
-      2000);
+      2000 / SlicedBondLayout::width);
     if (fe_rows)
       fe_rows->set_internal_force(u, force);
   }

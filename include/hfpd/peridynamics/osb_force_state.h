@@ -25,9 +25,11 @@
 #ifndef hfpd_osb_force_state_h
 #define hfpd_osb_force_state_h
 
+#include <deal.II/base/aligned_vector.h>
 #include <deal.II/base/symmetric_tensor.h>
 
 #include <hfpd/peridynamics/peridynamic_solid.h>
+#include <hfpd/peridynamics/sliced_bond_layout.h>
 #include <hfpd/peridynamics/solid_parameters.h>
 
 #include <memory>
@@ -206,10 +208,23 @@ namespace hfpd
     std::shared_ptr<const FiniteElementRows<dim>> fe_rows;
     std::vector<double>                           m, inv_m;
     std::vector<double>                           hole_load, hole_scale;
-    // Per bond, zero once broken, so that the force loops need neither a
-    // branch nor a division: mu w V_j and mu w V_j/|xi|^2.
-    std::vector<double>         intact_weight, intact_pair_weight;
+    /// The families in the layout of the vectorised bond loops
+    /// (osb_bond_kernels).
+    SlicedBondLayout layout;
+    // Per slot of the layout, zero once broken (and on the padding), so
+    // that the force loops need neither a branch nor a division: mu w V_j
+    // and the bond's stiffness b (1/m_i + 1/m_j) mu w V_j/|xi|^2.
+    std::vector<double>         intact_weight, intact_stiffness;
     mutable std::vector<double> theta_over_m; // scratch of internal_force
+    /// Scratch of the bond loops: osb_bond_kernels::Record<dim> of every
+    /// local node (positions set once, u and theta/m by each call), 64-byte
+    /// aligned.
+    mutable AlignedVector<double> records;
+
+    /// Copy @p u (and @p theta_m, in 3D) into the records.
+    void
+    fill_records(const std::vector<double> &u,
+                 const std::vector<double> *theta_m = nullptr) const;
   };
 } // namespace hfpd
 
