@@ -6,6 +6,9 @@
 # solved by Newton-AMG and by ADR on one rank. Writes Markdown tables to
 # stdout (and to doc/benchmarks_solid.md when given --write).
 # Usage: bash benchmarks/pd_solid.sh [--write]   (after scripts/hfpd.sh)
+# HFPD_BENCH_WAIT_TRIES (default 40) caps the 3 s looks for a quiet machine
+# before each run: on a machine that stays busy, fewer tries end the waits
+# sooner (the runs then say how many cores the others used).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
@@ -38,7 +41,7 @@ hz=$(getconf CLK_TCK)
 busy_jiffies() { awk '/^cpu /{print $2+$3+$4+$7+$8+$9}' /proc/stat; }
 wait_quiet() {
   local b0 b1
-  for try in $(seq 40); do
+  for try in $(seq "${HFPD_BENCH_WAIT_TRIES:-40}"); do
     b0=$(busy_jiffies); sleep 3; b1=$(busy_jiffies)
     python3 -c "import sys; sys.exit(0 if ($b1-$b0)/$hz/3 < 0.2 else 1)" && return 0
   done
@@ -120,10 +123,11 @@ print(f"Machine: {machine}; {date}; {code}; the runs took {elapsed} s. "
       "The triad a = b + s c on 2^25 doubles per rank ran in the same process "
       "right after (24 bytes per element, fastest of 10); 'bytes per bond' is "
       "the triad bandwidth over the bond rate: the traffic per bond at which "
-      "the force loops would be bound by memory (the CSR arrays they read "
-      "come to 32 B per bond in the loops of commit 1df4141: the 4 B neighbour "
-      "index and the 8 B intact weight in both, the 8 B pair weight in "
-      "internal_force()).\n")
+      "the force loops would be bound by memory (the per-bond arrays of the "
+      "sliced layout they read come to 32 B per slot: the 4 B neighbour index "
+      "and the 8 B intact weight in both loops, the 8 B bond stiffness in "
+      "internal_force(); a neighbour's position and u, and in 3D theta/m, come "
+      "in one 32 or 64 B record per node, mostly from cache).\n")
 print("| box | nodes | bonds | 1 rank: bonds/s per core | 2 ranks: bonds/s per core | 2 ranks / 1 rank | triad GB/s (1 rank; 2 ranks) | bytes per bond (1 rank; 2 ranks) | dilatation : internal force [s] (1 rank) | other processes [cores] (1 rank; 2 ranks) |")
 print("|---|---|---|---|---|---|---|---|---|---|")
 force, notes, runs = {}, [], {}
@@ -140,6 +144,14 @@ for dim, n in (("2", "1000"), ("3", "35")):
           f"{float(two['bytes per bond at triad bandwidth']):.0f} | "
           f"{float(one['dilatation time']):.3g} : {float(one['internal force time']):.3g} | "
           f"{one['other cores']}; {two['other cores']} |")
+    notes.append(f"{n}^{dim}: the sliced layout has {float(one['slots per bond']):.3f} "
+                 f"slots per bond (padding); the matrix-free tangent product K v "
+                 f"(OsbTangentOperator::vmult: the two loops, the halo exchange, "
+                 f"the vector copies) took {float(one['tangent product time'])*1e3:.3g} ms "
+                 f"on 1 rank ({r1*float(one['force time'])/float(one['tangent product time'])/1e6:.0f} M "
+                 f"bonds/s), {float(two['tangent product time'])*1e3:.3g} ms on 2 ranks "
+                 f"({r2*float(two['force time'])/float(two['tangent product time'])/2e6:.0f} M "
+                 f"bonds/s per core).")
     notes.append(f"{n}^{dim} on 2 ranks: dilatation() also visits the halo nodes' "
                  f"families, {int(two['bonds with halo families'])/int(two['bonds']):.2f}x "
                  f"the bonds; the halo exchange of u (not in the rate) took "
@@ -192,7 +204,7 @@ for n in ("100", "200", "400"):
               f"{float(s['peak memory per node B']):.0f} | "
               f"{float(s['solve memory per node B']):.0f} | {ratio} | {s['other cores']} |")
 
-print("\nAgainst the targets of issue 3:\n")
+print("\nAgainst the targets of issues 3 and 20:\n")
 print("| target | measured | verdict |")
 print("|---|---|---|")
 r1, r2 = force["2"]
@@ -202,6 +214,12 @@ print(f"| 2D on 2 cores >= 1.7x one core | {r2/r1:.2f}x | {verdict(r2 >= 1.7 * r
 r1, r2 = force["3"]
 one, two = runs["3"]
 print(f"| 3D force evaluation >= 120 M bonds/s per core | {r1/1e6:.0f} M (1 rank) | {verdict(r1 >= 120e6, one)} |")
+print(f"| 3D force evaluation >= 440 M bonds/s per core (issue 20) | {r1/1e6:.0f} M (1 rank) | {verdict(r1 >= 440e6, one)} |")
+print(f"| 3D on 2 cores >= 1.8 x 440 M bonds/s (issue 20) | {r2/1e6:.0f} M ({r2/r1:.2f}x one core) | {verdict(r2 >= 1.8 * 440e6, one, two)} |")
+r1, r2 = force["2"]
+one, two = runs["2"]
+print(f"| 2D force evaluation >= 500 M bonds/s per core (issue 20) | {r1/1e6:.0f} M (1 rank) | {verdict(r1 >= 500e6, one)} |")
+print(f"| 2D on 2 cores >= 1.8 x 500 M bonds/s (issue 20) | {r2/1e6:.0f} M ({r2/r1:.2f}x one core) | {verdict(r2 >= 1.8 * 500e6, one, two)} |")
 nw, ad = solves[("newton", "400")], solves[("adr", "400")]
 if "solve time" in nw and "solve time" in ad:
     ratio = float(ad["solve time"]) / float(nw["solve time"])

@@ -20,10 +20,13 @@
 #include <deal.II/fe/fe_q.h>
 
 #include <hfpd/errors.h>
+#include <hfpd/linear_algebra/interleaved_numbering.h>
 #include <hfpd/parameters.h>
 #include <hfpd/peridynamics/osb_force_state.h>
+#include <hfpd/peridynamics/osb_tangent_operator.h>
 #include <hfpd/peridynamics/peridynamic_solid.h>
 #include <hfpd/peridynamics/quasi_static_solver.h>
+#include <hfpd/peridynamics/sliced_bond_layout.h>
 #include <hfpd/scene.h>
 
 #include <cmath>
@@ -131,6 +134,38 @@ namespace
     std::unique_ptr<hfpd::PeridynamicSolid<dim>> solid;
   };
 
+  /// The fastest of 10 matrix-free tangent products K v
+  /// (OsbTangentOperator::vmult, what each CG iteration of Newton's solve
+  /// costs besides the V-cycle): the two bond loops, the halo exchange of v
+  /// and the copies in and out of the Trilinos vectors.
+  template <int dim>
+  double
+  tangent_product_time(hfpd::PeridynamicSolid<dim> &solid,
+                       const hfpd::Parameters      &prm)
+  {
+    const hfpd::QuasiStaticSolver<dim> problem(solid, prm);
+    hfpd::OsbTangentOperator<dim>      tangent(problem);
+    const IndexSet                     owned =
+      hfpd::interleaved_owned(solid.node_dof_handler().locally_owned_dofs(),
+                              dim);
+    TrilinosWrappers::MPI::Vector src(owned, comm), dst(owned, comm),
+      diagonal(owned, comm);
+    diagonal = 1.;
+    tangent.set_frozen_diagonal(diagonal);
+    for (const auto k : owned)
+      src[k] = 1e-4 * std::sin(0.37 * k);
+    src.compress(VectorOperation::insert);
+    double best = 1e300;
+    for (unsigned int repeat = 0; repeat < 10; ++repeat)
+      {
+        MPI_Barrier(comm);
+        Timer timer;
+        tangent.vmult(dst, src);
+        best = std::min(best, max_over_ranks(timer.wall_time()));
+      }
+    return best;
+  }
+
   template <int dim>
   void
   forces(const unsigned int n)
@@ -204,6 +239,16 @@ namespace
       }
     checksum += a[length / 3]; // keeps the triad from being optimised away
 
+    // The padding of the vectorised loops' layout (the force state builds
+    // the same one).
+    hfpd::SlicedBondLayout layout;
+    layout.reinit(solid.families(), solid.n_owned_nodes());
+    const double slots_per_bond =
+      Utilities::MPI::sum<double>(layout.neighbour.size(), comm) /
+      global_bonds_with_halo_families(solid);
+
+    const double t_tangent = tangent_product_time(*setup.solid, setup.prm);
+
     const unsigned int ranks     = Utilities::MPI::n_mpi_processes(comm);
     const double       bonds     = global_bonds(solid);
     const double       with_halo = global_bonds_with_halo_families(solid);
@@ -216,10 +261,12 @@ namespace
                 << "\nnodes = " << std::size_t(nodes)
                 << "\nbonds = " << std::size_t(bonds)
                 << "\nbonds with halo families = " << std::size_t(with_halo)
+                << "\nslots per bond = " << slots_per_bond
                 << "\nsetup time = " << setup_time << "\nforce time = " << best
                 << "\ndilatation time = " << best_dil
                 << "\ninternal force time = " << best_force
                 << "\nhalo exchange time = " << best_halo
+                << "\ntangent product time = " << t_tangent
                 << "\nbonds per second = " << bonds / best
                 << "\nbonds per second per rank = " << bonds / best / ranks
                 << "\ntriad GB/s = " << gb_s

@@ -62,7 +62,8 @@ namespace hfpd
     update_peridynamic_nodes();
 
     /// Dilatation theta of the nodes with families, from @p u (dim values
-    /// per local node, halo filled).
+    /// per local node, halo filled). Like internal_force(), it fills the
+    /// object's scratch records: not for concurrent calls on one object.
     void
     dilatation(const std::vector<double> &u, std::vector<double> &theta) const;
 
