@@ -54,11 +54,10 @@ namespace hfpd
       /// xi and xi . eta of the bonds from the lanes' nodes (records @p i)
       /// to their neighbours (records @p j), summed from zero in the scalar
       /// loop's order: the same bits, the sign of zero included.
-      template <int dim, unsigned int n_fields>
-      Lanes
-      bond_vectors(const Lanes (&j)[n_fields],
-                   const Lanes (&i)[n_fields],
-                   Lanes (&xi)[dim])
+      // Inlined by force: GCC 12 at -O2 calls it once per bond otherwise.
+      template <int dim, typename Fields>
+      [[gnu::always_inline]] inline Lanes
+      bond_vectors(const Fields &j, const Fields &i, Lanes (&xi)[dim])
       {
         using R      = Record<dim>;
         Lanes xi_eta = Lanes::broadcast(0.);
@@ -83,21 +82,25 @@ namespace hfpd
     {
       constexpr unsigned int n_fields = Record<dim>::size;
       const auto            &layout   = bonds.layout;
+      // Locals, so that the compiler need not reload them after each store.
+      const double *const       records   = bonds.records;
+      const double *const       weight    = bonds.intact_weight;
+      const std::int32_t *const neighbour = layout.neighbour.data();
       for (std::size_t c = begin; c < end; ++c)
         {
           const Chunk chunk(layout, c);
           double      lanes[width];
           chunk.for_each_lane_group([&](const unsigned int l) {
-            Lanes own[n_fields], other[n_fields], xi[dim];
-            Lanes::transpose_records(bonds.records, chunk.node + l, own);
+            const auto own =
+              Lanes::template fields<n_fields>(records, chunk.node + l);
+            Lanes xi[dim];
             Lanes sum = Lanes::broadcast(0.);
             for (std::size_t t = 0; t < chunk.length; ++t)
               {
                 const std::size_t slot = chunk.slots + t * width + l;
-                Lanes::transpose_records(bonds.records,
-                                         layout.neighbour.data() + slot,
-                                         other);
-                sum = sum + Lanes::load(bonds.intact_weight + slot) *
+                const auto        other =
+                  Lanes::template fields<n_fields>(records, neighbour + slot);
+                sum = sum + Lanes::load(weight + slot) *
                               bond_vectors<dim>(other, own, xi);
               }
             sum.store(lanes + l);
@@ -118,35 +121,39 @@ namespace hfpd
                    const std::uint8_t *peridynamic,
                    double             *force)
     {
-      using R                         = Record<dim>;
-      constexpr unsigned int n_fields = R::size;
-      const auto            &layout   = bonds.layout;
-      const Lanes            c_lanes  = Lanes::broadcast(c);
+      using R                             = Record<dim>;
+      constexpr unsigned int    n_fields  = R::size;
+      const auto               &layout    = bonds.layout;
+      const Lanes               c_lanes   = Lanes::broadcast(c);
+      const double *const       records   = bonds.records;
+      const double *const       weight    = bonds.intact_weight;
+      const double *const       theta_m   = bonds.theta_over_m;
+      const std::int32_t *const neighbour = layout.neighbour.data();
       for (std::size_t ch = begin; ch < end; ++ch)
         {
           const Chunk chunk(layout, ch);
           double      lanes[dim][width];
           chunk.for_each_lane_group([&](const unsigned int l) {
-            Lanes own[n_fields], other[n_fields], xi[dim], f[dim];
-            Lanes::transpose_records(bonds.records, chunk.node + l, own);
-            const Lanes theta_m_i =
-              R::has_theta_over_m ?
-                own[R::theta_over_m % n_fields] :
-                Lanes::gather(bonds.theta_over_m, chunk.node + l);
+            const auto own =
+              Lanes::template fields<n_fields>(records, chunk.node + l);
+            Lanes       xi[dim], f[dim];
+            const Lanes theta_m_i = R::has_theta_over_m ?
+                                      own[R::theta_over_m % n_fields] :
+                                      Lanes::gather(theta_m, chunk.node + l);
             for (unsigned int e = 0; e < dim; ++e)
               f[e] = Lanes::broadcast(0.);
             for (std::size_t t = 0; t < chunk.length; ++t)
               {
                 const std::size_t   slot = chunk.slots + t * width + l;
-                const std::int32_t *j    = layout.neighbour.data() + slot;
-                Lanes::transpose_records(bonds.records, j, other);
+                const std::int32_t *j    = neighbour + slot;
+                const auto other = Lanes::template fields<n_fields>(records, j);
                 const Lanes xi_eta    = bond_vectors<dim>(other, own, xi);
                 const Lanes theta_m_j = R::has_theta_over_m ?
                                           other[R::theta_over_m % n_fields] :
-                                          Lanes::gather(bonds.theta_over_m, j);
+                                          Lanes::gather(theta_m, j);
                 const Lanes s         = Lanes::load(stiffness + slot) * xi_eta +
                                 c_lanes * (theta_m_i + theta_m_j) *
-                                  Lanes::load(bonds.intact_weight + slot);
+                                  Lanes::load(weight + slot);
                 for (unsigned int e = 0; e < dim; ++e)
                   f[e] = f[e] + s * xi[e];
               }

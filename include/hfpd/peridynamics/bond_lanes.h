@@ -81,6 +81,28 @@ namespace hfpd
       return out;
     }
 
+    /// The fields of the records of the lanes' nodes @p j, transposed
+    /// (fields(...)[f] lane l = records[n_fields j_l + f]).
+    template <unsigned int n_fields>
+    struct Fields
+    {
+      const BondLanes &
+      operator[](const unsigned int f) const
+      {
+        return v[f];
+      }
+      BondLanes v[n_fields];
+    };
+
+    template <unsigned int n_fields>
+    static Fields<n_fields>
+    fields(const double *records, const std::int32_t *j)
+    {
+      Fields<n_fields> out;
+      transpose_records(records, j, out.v);
+      return out;
+    }
+
     /// From node records of @p n_fields doubles (4 or 8, aligned to their
     /// size): out[f] lane l = records[n_fields j_l + f] for the lanes'
     /// nodes @p j. One load per lane and a transpose in registers: a gather

@@ -40,16 +40,26 @@ namespace hfpd
       return ScalarLane(base[*j]);
     }
 
-    /// out[f] = records[n_fields j + f].
+    /// The record of node *j: fields(...)[f] = records[n_fields *j + f],
+    /// read when asked for (a copy of the whole record would stay in
+    /// memory: GCC vectorises the copy and then cannot keep its fields in
+    /// registers).
     template <unsigned int n_fields>
-    static void
-    transpose_records(const double       *records,
-                      const std::int32_t *j,
-                      ScalarLane (&out)[n_fields])
+    struct Fields
     {
-      const double *record = records + std::size_t(n_fields) * *j;
-      for (unsigned int f = 0; f < n_fields; ++f)
-        out[f].v = record[f];
+      ScalarLane
+      operator[](const unsigned int f) const
+      {
+        return ScalarLane(record[f]);
+      }
+      const double *record;
+    };
+
+    template <unsigned int n_fields>
+    static Fields<n_fields>
+    fields(const double *records, const std::int32_t *j)
+    {
+      return {records + std::size_t(n_fields) * *j};
     }
 
     friend ScalarLane
