@@ -1,3 +1,8 @@
+// GCC 12 warns that its own AVX-512 intrinsics (insert, shuffle) read an
+// uninitialised register (their unused merge source): not ours to fix.
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#pragma GCC diagnostic ignored "-Wuninitialized"
+
 #include <hfpd/peridynamics/bond_lanes.h>
 #include <hfpd/peridynamics/osb_bond_kernels.h>
 #include <hfpd/peridynamics/scalar_lane.h>

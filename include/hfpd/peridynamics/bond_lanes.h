@@ -148,7 +148,7 @@ namespace hfpd
           // Two lanes' records per register: r[p] = (lane 2p, lane 2p+1).
           __m512d r[4], q[4];
           for (unsigned int p = 0; p < 4; ++p)
-            r[p] = _mm512_insertf64x4(_mm512_castpd256_pd512(_mm256_load_pd(
+            r[p] = _mm512_insertf64x4(_mm512_zextpd256_pd512(_mm256_load_pd(
                                         records + std::size_t(4) * j[2 * p])),
                                       _mm256_load_pd(records + std::size_t(4) *
                                                                  j[2 * p + 1]),
