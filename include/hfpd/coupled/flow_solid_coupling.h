@@ -82,7 +82,7 @@ namespace hfpd
             const bool                             properties_changed,
             const unsigned int                     step);
 
-    /// The crack's share of the fixed-stress storage, chi_f @p compliance
+    /// The crack's share of the fixed-stress storage, crack_share @p compliance
     /// per element, from the next step on ('fixed stress' only).
     void
     set_crack_compliance(const double compliance)

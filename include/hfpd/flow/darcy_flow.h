@@ -153,9 +153,9 @@ namespace hfpd
       const TrilinosWrappers::MPI::Vector   *fixed_stress_iterate);
     void
     set_fixed_stress_compliance(const double compliance);
-    /// The fixed-stress storage's share in the fracture zone, chi_f
-    /// @p compliance per element (FixedStressFlowStep); the matrix is
-    /// rebuilt at the next step if it changed.
+    /// The fixed-stress storage's crack share, crack_share @p compliance
+    /// per element (ElementProperties::crack_share) (FixedStressFlowStep); the
+    /// matrix is rebuilt at the next step if it changed.
     void
     set_fixed_stress_crack_compliance(const double compliance);
     /// Switch on the pressure stabilisation that 'Flow/Pressure

@@ -45,7 +45,8 @@ namespace hfpd
         flow.enable_pressure_stabilisation(false);
     }
 
-    /// Add chi_f @p compliance to the fixed-stress storage of every element
+    /// Add crack_share @p compliance to the fixed-stress storage of every
+    /// element
     /// (the crack's share, FluidDrivenParameters::crack_compliance).
     void
     set_crack_compliance(const double compliance)
