@@ -1,5 +1,6 @@
 #include <hfpd/coupling/crack_cut_cells.h>
 
+#include <array>
 #include <cmath>
 #include <cstdint>
 

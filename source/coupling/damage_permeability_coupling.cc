@@ -140,6 +140,10 @@ namespace hfpd
       cells.assign(tria.n_active_cells(), ElementProperties());
     std::vector<types::global_dof_index> dofs(
       node_dofs.get_fe().n_dofs_per_cell());
+    std::vector<double> masks(dofs.size());
+    const bool          new_shares = hole_share.size() != cells.size();
+    if (new_shares)
+      hole_share.assign(cells.size(), 0.);
     // Ghost cells too: a rank prescribes the crack pressure on every DoF of
     // a fracture-zone cell it sees, so that ranks agree on shared DoFs.
     for (const auto &cell : node_dofs.active_cell_iterators())
@@ -165,7 +169,6 @@ namespace hfpd
           bool cut = false;
           if (cut_cells && node_cut_masks)
             {
-              std::vector<double> masks(dofs.size());
               for (unsigned int v = 0; v < dofs.size(); ++v)
                 masks[v] = (*node_cut_masks)[dofs[v]];
               cut = cell_is_cut<dim>(masks);
@@ -173,13 +176,15 @@ namespace hfpd
           const double h = cell->minimum_vertex_distance();
           // The share of the cell that is a hole's fluid (the cells are
           // axis-aligned: vertex 0 and the last span them).
-          double in_hole = 0;
-          for (const auto &hole : hole_list)
-            in_hole +=
-              hole.volume_fraction(cell->vertex(0),
-                                   cell->vertex(
-                                     GeometryInfo<dim>::vertices_per_cell - 1));
-          in_hole             = std::min(1., in_hole);
+          double &in_hole = hole_share[cell->active_cell_index()];
+          if (new_shares)
+            {
+              for (const auto &hole : hole_list)
+                in_hole += hole.volume_fraction(
+                  cell->vertex(0),
+                  cell->vertex(GeometryInfo<dim>::vertices_per_cell - 1));
+              in_hole = std::min(1., in_hole);
+            }
           ElementProperties p = in_hole > 0 ? properties(1., h, h, true) :
                                               properties(phi, a, h, cut);
           if (in_hole > 0)

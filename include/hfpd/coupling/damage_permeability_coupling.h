@@ -100,6 +100,7 @@ namespace hfpd
     set_holes(const std::vector<Hole<dim>> &holes)
     {
       hole_list = holes;
+      hole_share.clear(); // taken again on the next update()
     }
 
     /// Whether the crack's volume is counted in the cells it cuts ('Crack
@@ -170,6 +171,9 @@ namespace hfpd
     std::unique_ptr<PermeabilityLaw> law;
     std::vector<ElementProperties>   cells;
     std::vector<Hole<dim>>           hole_list;
+    /// Per active cell, its share in the holes: fixed by the mesh, so
+    /// sampled once per mesh, not every step.
+    std::vector<double> hole_share;
   };
 } // namespace hfpd
 
