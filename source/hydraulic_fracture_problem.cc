@@ -52,7 +52,8 @@ namespace hfpd
     const MPI_Comm          comm,
     TimerOutput            &timer,
     const Timer            &wall,
-    const RunStart          start)
+    const RunStart          start,
+    const double            repeat_step)
     : prm(prm)
     , prm_handler(prm_handler)
     , comm(comm)
@@ -60,6 +61,8 @@ namespace hfpd
     , timer(timer)
     , wall(wall)
     , start(start)
+    , step_control(prm)
+    , repeat(repeat_step)
     , checkpoint_interval(
         CheckpointInterval::parse(prm.output.checkpoint_interval))
     , scene(prm)
@@ -89,10 +92,10 @@ namespace hfpd
     // A run that refined ahead of its zone goes on on the refined mesh.
     if (start != RunStart::fresh && scene.zone_growth_remeshing &&
         Utilities::MPI::broadcast(comm,
-                                  std::filesystem::exists(checkpoint_path()),
+                                  std::filesystem::exists(start_path()),
                                   0))
       scene.extend_growth_region(
-        Checkpoint<dim>::stored_boxes(checkpoint_path(),
+        Checkpoint<dim>::stored_boxes(start_path(),
                                       "scene/growth region extensions"));
     scene.create_mesh(tria);
     flow.attach_timer(timer);
@@ -217,6 +220,12 @@ namespace hfpd
                                         StepResult<dim> &result)
   {
     result.columns = kind->step_columns(time.current());
+    if (step_control.is_on())
+      {
+        result.columns.emplace_back("step_error", step_control.last_error());
+        result.columns.emplace_back("rejected_steps",
+                                    double(step_control.rejections()));
+      }
     if (scene.grows_zone() && quasi_static)
       {
         result.columns.emplace_back(
@@ -246,7 +255,11 @@ namespace hfpd
     TimeGrid   time(prm, check ? check->stop_times() : std::vector<double>());
     const bool resumed =
       start != RunStart::fresh && resume_from_checkpoint(time);
+    if (resumed && start == RunStart::rollback)
+      step_control.repeat_with(repeat);
     auto columns = kind->statistics_columns();
+    if (step_control.is_on())
+      columns.insert(columns.end(), {"step_error", "rejected_steps"});
     if (scene.grows_zone() && quasi_static)
       {
         columns.insert(columns.end(), {"pd_nodes", "pd_nodes_switched"});
@@ -258,7 +271,9 @@ namespace hfpd
     // files.
     if (!resumed && Utilities::MPI::this_mpi_process(comm) == 0)
       std::filesystem::remove(checkpoint_path());
-    if (start != RunStart::checkpoint)
+    const bool prints_start =
+      start == RunStart::fresh || start == RunStart::resume;
+    if (prints_start)
       {
         print_banner();
         // Printed in quiet runs too: the tests show what a scene warns of.
@@ -297,14 +312,29 @@ namespace hfpd
           }
         output->write_vtu(0.);
       }
-    if (!is_quiet() && start != RunStart::checkpoint)
+    if (!is_quiet() && prints_start)
       kind->print_start(pcout);
 
     while (!time.is_at_end())
       {
-        const double       dt   = time.next_step_size();
+        const bool   adaptive = step_control.is_on();
+        const double dt = adaptive ? time.next_step_size(step_control.step()) :
+                                     time.next_step_size();
         const unsigned int step = time.step_number() + 1;
         StepResult<dim>    result;
+        // An adaptive step can be rejected: the state before it is saved
+        // (without waiting for the disk) to repeat it from.
+        if (adaptive)
+          {
+            TimerOutput::Scope t(timer, "checkpoint");
+            Checkpoint<dim>    saved(flow.dof_handler(),
+                                  scene.lower_left,
+                                  scene.dx,
+                                  comm);
+            serialize(saved, time);
+            saved.write(rollback_path(), false);
+            step_control.begin_step(flow.pressure());
+          }
         try
           {
             result =
@@ -312,7 +342,24 @@ namespace hfpd
           }
         catch (const NumericalError &e)
           {
-            throw NumericalError(at_step(step, time.current() + dt) + e.what());
+            const auto verdict = adaptive ?
+                                   step_control.assess_failure(dt, e.what()) :
+                                   typename AdaptiveTimeStep<dim>::Verdict();
+            if (!verdict.accepted)
+              return reject(step, time.current() + dt, verdict);
+            throw NumericalError(
+              at_step(step, time.current() + dt) + e.what() +
+              (adaptive ? " (at 'Time/Minimum time step')" : ""));
+          }
+        if (adaptive)
+          {
+            const auto verdict =
+              step_control.assess(dt,
+                                  dt < step_control.step() * (1 - 1e-12),
+                                  flow.pressure(),
+                                  result.bonds_broken);
+            if (!verdict.accepted)
+              return reject(step, time.current() + dt, verdict);
           }
         time.advance(dt);
         if (kind->updates_properties())
@@ -370,9 +417,15 @@ namespace hfpd
         !scene.growth_region_extensions().empty() &&
         Utilities::MPI::this_mpi_process(comm) == 0)
       std::filesystem::remove(checkpoint_path());
+    if (step_control.is_on() && Utilities::MPI::this_mpi_process(comm) == 0)
+      std::filesystem::remove(rollback_path());
     if (check)
       check->print_summary(pcout);
     kind->print_summary(pcout);
+    if (step_control.is_on())
+      pcout << "Adaptive steps: " << time.step_number() << " taken, "
+            << step_control.rejections() << " rejected and repeated"
+            << std::endl;
     if (quasi_static && quasi_static->has_rigid_plate())
       print_plate_summary(time.current());
     if (scene.grows_zone() && quasi_static)
@@ -403,6 +456,31 @@ namespace hfpd
   HydraulicFractureProblem<dim>::checkpoint_path() const
   {
     return prm.scene.output_directory + "/checkpoint.bin";
+  }
+
+  template <int dim>
+  std::string
+  HydraulicFractureProblem<dim>::rollback_path() const
+  {
+    return prm.scene.output_directory + "/rollback.bin";
+  }
+
+  // The rejection is printed in quiet runs too: the steps a run repeated
+  // are part of what it did.
+  template <int dim>
+  RunEnd
+  HydraulicFractureProblem<dim>::reject(
+    const unsigned int                             step,
+    const double                                   t,
+    const typename AdaptiveTimeStep<dim>::Verdict &verdict)
+  {
+    repeat = verdict.retry;
+    std::ostringstream s;
+    s << std::setprecision(6) << "step " << step << " (t = " << t
+      << " s): rejected, " << verdict.reason
+      << "; repeated with dt = " << verdict.retry << " s";
+    pcout << s.str() << std::endl;
+    return RunEnd::rejected;
   }
 
   template <int dim>
@@ -459,14 +537,12 @@ namespace hfpd
   HydraulicFractureProblem<dim>::resume_from_checkpoint(TimeGrid &time)
   {
     const bool exists =
-      Utilities::MPI::broadcast(comm,
-                                std::filesystem::exists(checkpoint_path()),
-                                0);
+      Utilities::MPI::broadcast(comm, std::filesystem::exists(start_path()), 0);
     if (!exists)
       {
-        if (start == RunStart::checkpoint)
-          throw NumericalError("the checkpoint just written, " +
-                               checkpoint_path() + ", has gone.");
+        if (start == RunStart::checkpoint || start == RunStart::rollback)
+          throw NumericalError("the checkpoint just written, " + start_path() +
+                               ", has gone.");
         pcout << "hfpd: --resume: no checkpoint in "
               << prm.scene.output_directory << "/; starting at t = 0"
               << std::endl;
@@ -474,7 +550,7 @@ namespace hfpd
       }
     TimerOutput::Scope t(timer, "checkpoint");
     Checkpoint<dim>    checkpoint(
-      flow.dof_handler(), scene.lower_left, scene.dx, comm, checkpoint_path());
+      flow.dof_handler(), scene.lower_left, scene.dx, comm, start_path());
     serialize(checkpoint, time);
     if (time.current() > time.end() * (1 + 1e-12))
       throw InputError(
@@ -529,6 +605,8 @@ namespace hfpd
     checkpoint.boxes("scene/growth region extensions", extensions);
     time.serialize(checkpoint);
     flow.serialize(checkpoint);
+    if (step_control.is_on())
+      step_control.serialize(checkpoint, flow.pressure());
     if (quasi_static)
       quasi_static->serialize(checkpoint);
     else if (solid)
@@ -625,17 +703,20 @@ namespace hfpd
     // communicator would print a warning whenever an input error unwinds.
     TimerOutput timer(pcout, TimerOutput::never, TimerOutput::wall_times);
     Timer       wall;
-    auto        start = resume ? RunStart::resume : RunStart::fresh;
+    auto        start       = resume ? RunStart::resume : RunStart::fresh;
+    double      repeat_step = 0;
     while (true)
       {
         HydraulicFractureProblem<dim> problem(
-          prm, prm_handler, comm, timer, wall, start);
+          prm, prm_handler, comm, timer, wall, start, repeat_step);
         const auto end = problem.run();
         if (end == RunEnd::stopped)
           return StopRequest::exit_code;
         if (end == RunEnd::finished)
           return 0;
-        start = RunStart::checkpoint;
+        start =
+          end == RunEnd::rejected ? RunStart::rollback : RunStart::checkpoint;
+        repeat_step = problem.repeat_step();
       }
   }
 

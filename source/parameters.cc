@@ -35,6 +35,7 @@ namespace hfpd
     injection.add_parameters(prm);
     flow.add_parameters(prm);
     time.add_parameters(prm);
+    step_control.add_parameters(prm);
     linear_solver.add_parameters(prm);
     output.add_parameters(prm);
     verification.add_parameters(prm);

@@ -27,7 +27,30 @@ namespace hfpd
   TimeGrid::check(const Parameters &prm)
   {
     const auto &t       = prm.time;
-    const bool  refined = t.refined_time_step > 0 && t.refine_after > 0 &&
+    const auto &control = prm.step_control;
+    if (control.control == StepControl::adaptive)
+      {
+        std::ostringstream s;
+        if (t.refined_time_step > 0)
+          s << "'Time/Step control = adaptive' chooses the steps itself; it "
+               "takes no 'Time/Refined time step' (given "
+            << t.refined_time_step << "): set it to 0.";
+        else if (control.min_step > t.time_step)
+          s << "'Time/Minimum time step' = " << control.min_step
+            << " exceeds 'Time/Time step' = " << t.time_step
+            << ", the first step of 'Step control = adaptive'.";
+        else if (control.max_step > 0 &&
+                 control.max_step < std::max(control.min_step, t.time_step))
+          s << "'Time/Maximum time step' = " << control.max_step
+            << " is below 'Time/Time step' = " << t.time_step
+            << " or 'Time/Minimum time step' = " << control.min_step
+            << " (0: no limit).";
+        if (!s.str().empty())
+          throw InputError(s.str());
+        // Its steps are its own; the count below is of fixed steps.
+        return;
+      }
+    const bool refined = t.refined_time_step > 0 && t.refine_after > 0 &&
                          t.refine_after < t.end_time;
     const double before = refined ? t.refine_after : t.end_time;
     const double steps =
@@ -57,10 +80,15 @@ namespace hfpd
   double
   TimeGrid::next_step_size() const
   {
+    const bool refined =
+      refined_time_step > 0 && time >= refine_after - tolerance();
+    return next_step_size(refined ? refined_time_step : time_step);
+  }
+
+  double
+  TimeGrid::next_step_size(const double base) const
+  {
     const double tiny = tolerance();
-    const double base = (refined_time_step > 0 && time >= refine_after - tiny) ?
-                          refined_time_step :
-                          time_step;
     const auto   next =
       std::find_if(stops.begin(), stops.end(), [&](const double s) {
         return s > time + tiny;

@@ -12,6 +12,7 @@
 #include <deal.II/distributed/tria.h>
 #include <deal.II/lac/trilinos_vector.h>
 
+#include <hfpd/adaptive_time_step.h>
 #include <hfpd/coupling/damage_permeability_coupling.h>
 #include <hfpd/flow/darcy_flow.h>
 #include <hfpd/output/checkpoint.h>
@@ -42,7 +43,10 @@ namespace hfpd
     resume,
     /// From the checkpoint just written (the in-memory restart after a
     /// checkpoint), without printing the start again.
-    checkpoint
+    checkpoint,
+    /// From the state saved before a rejected adaptive step, to repeat it
+    /// shorter.
+    rollback
   };
 
   /// How run() ended.
@@ -54,7 +58,10 @@ namespace hfpd
     /// problem (RunStart::checkpoint).
     checkpointed,
     /// By SIGINT or SIGTERM (stopped_by()), after writing a checkpoint.
-    stopped
+    stopped,
+    /// An adaptive step was rejected; the caller repeats it from the state
+    /// saved before it (RunStart::rollback) with repeat_step().
+    rejected
   };
 
   template <int dim>
@@ -63,13 +70,15 @@ namespace hfpd
   public:
     /// Builds and validates the scene, the scene kind and the check; throws
     /// InputError before anything is written. @p timer and @p wall time
-    /// the whole run, over its restarts.
+    /// the whole run, over its restarts. @p repeat_step: with
+    /// RunStart::rollback, the length to repeat the rejected step with.
     HydraulicFractureProblem(const Parameters       &prm,
                              const ParameterHandler &prm_handler,
                              const MPI_Comm          comm,
                              TimerOutput            &timer,
                              const Timer            &wall,
-                             const RunStart          start = RunStart::fresh);
+                             const RunStart          start = RunStart::fresh,
+                             const double            repeat_step = 0);
 
     /// Sets up and runs the scene from t = 0 (or the checkpoint) to
     /// 'Time/End time', to the next checkpoint, or to the end of the step in
@@ -88,11 +97,32 @@ namespace hfpd
     std::string
     checkpoint_path() const;
 
+    /// After RunEnd::rejected: the length to repeat the step with.
+    double
+    repeat_step() const
+    {
+      return repeat;
+    }
+
   private:
     /// Write or read the whole state; reading refuses a checkpoint of a
     /// scene whose entries changed, other than those a resume may change.
     void
     serialize(Checkpoint<dim> &checkpoint, TimeGrid &time);
+    /// The state saved before each adaptive step, in the output folder.
+    std::string
+    rollback_path() const;
+    /// The checkpoint or the rollback file this run starts from.
+    std::string
+    start_path() const
+    {
+      return start == RunStart::rollback ? rollback_path() : checkpoint_path();
+    }
+    /// Print why step @p step (to @p t) was rejected and keep its repeat.
+    RunEnd
+    reject(const unsigned int                             step,
+           const double                                   t,
+           const typename AdaptiveTimeStep<dim>::Verdict &verdict);
     /// Read the checkpoint into the set-up problem; false (at t = 0) if
     /// RunStart::resume finds none.
     bool
@@ -142,6 +172,8 @@ namespace hfpd
     TimerOutput                              &timer;
     const Timer                              &wall;
     const RunStart                            start;
+    AdaptiveTimeStep<dim>                     step_control;
+    double                                    repeat;
     const CheckpointInterval                  checkpoint_interval;
     Timer                                     since_checkpoint;
     Scene<dim>                                scene;

@@ -17,6 +17,7 @@
 #include <hfpd/peridynamics/solid_parameters.h>
 #include <hfpd/pressure_driven_parameters.h>
 #include <hfpd/scene_parameters.h>
+#include <hfpd/step_control_parameters.h>
 #include <hfpd/verification/verification_parameters.h>
 
 #include <map>
@@ -52,6 +53,7 @@ namespace hfpd
     InjectionParameters      injection;
     FlowParameters           flow;
     TimeParameters           time;
+    StepControlParameters    step_control;
     LinearSolverParameters   linear_solver;
     OutputParameters         output;
     VerificationParameters   verification;

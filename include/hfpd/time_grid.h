@@ -59,6 +59,11 @@ namespace hfpd
     double
     next_step_size() const;
 
+    /// The same for a base step of @p base ('Time/Step control =
+    /// adaptive': AdaptiveTimeStep's).
+    double
+    next_step_size(const double base) const;
+
     /// Moves to current() + @p dt (exactly onto the end time if within the
     /// tolerance of it).
     void

@@ -426,7 +426,7 @@ namespace hfpd
 
   template <int dim>
   void
-  Checkpoint<dim>::write(const std::string &path) const
+  Checkpoint<dim>::write(const std::string &path, const bool durable) const
   {
     // The mesh's active cells, each its lower corner's key and its side,
     // for a run on a refined mesh to interpolate at its new vertices.
@@ -464,15 +464,17 @@ namespace hfpd
             throw NumericalError("cannot write the checkpoint '" + temporary +
                                  "': " + std::strerror(errno) + ".");
           write_all(fd, bytes.str(), temporary);
-          const bool synced = ::fsync(fd) == 0;
+          const bool synced = !durable || ::fsync(fd) == 0;
           ::close(fd);
           if (!synced || std::rename(temporary.c_str(), path.c_str()) != 0)
             throw NumericalError("cannot complete the checkpoint '" + path +
                                  "': " + std::strerror(errno) +
                                  "; the previous checkpoint is kept.");
           const auto folder = std::filesystem::path(path).parent_path();
-          const int  dir    = ::open(folder.empty() ? "." : folder.c_str(),
-                                 O_RDONLY | O_DIRECTORY);
+          const int  dir    = durable ?
+                                ::open(folder.empty() ? "." : folder.c_str(),
+                                   O_RDONLY | O_DIRECTORY) :
+                                -1;
           if (dir >= 0)
             {
               ::fsync(dir);

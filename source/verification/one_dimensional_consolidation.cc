@@ -151,9 +151,12 @@ namespace hfpd
   {
     const double tolerance = prm.verification.tolerance;
     out << "Verification: 1D consolidation (paper Ex. 1), theta = "
-        << prm.time.theta << ", dt = " << prm.time.time_step
-        << " s; v = " << std::setprecision(6) << v << ", c = " << c << " m^2/s"
-        << std::endl;
+        << prm.time.theta
+        << (prm.step_control.control == StepControl::adaptive ?
+              ", adaptive steps from dt = " :
+              ", dt = ")
+        << prm.time.time_step << " s; v = " << std::setprecision(6) << v
+        << ", c = " << c << " m^2/s" << std::endl;
     double worst_p = 0, worst_u = 0;
     for (const auto &check : checks)
       {

@@ -6,6 +6,7 @@
 #include <hfpd/coupling/damage_permeability_coupling.h>
 #include <hfpd/scene.h>
 #include <hfpd/scene_kinds/scene_kind.h>
+#include <hfpd/time_grid.h>
 #include <hfpd/verification/exact_solution_check.h>
 
 #include "../tests.h"
@@ -14,6 +15,7 @@ template <int dim>
 void
 check_scene(const hfpd::Parameters &prm)
 {
+  hfpd::TimeGrid::check(prm);
   const hfpd::Scene<dim> scene(prm);
   hfpd::SceneKind<dim>::registry()
     .create(prm.scene.kind, prm)
@@ -419,6 +421,22 @@ main(int argc, char **argv)
               "subsection Verification\n set Exact solution = penny\n set "
               "Check times = 1\nend\n" +
               hole_pressure);
+  try_input(log,
+            "adaptive steps with a refined time step",
+            "subsection Time\n set Step control = adaptive\n set Refined "
+            "time step = 0.001\n set Refine after = 0.5\nend\n");
+  try_input(log,
+            "adaptive steps with a minimum above the first step",
+            "subsection Time\n set Step control = adaptive\n set Time step "
+            "= 0.01\n set Minimum time step = 0.1\nend\n");
+  try_input(log,
+            "adaptive steps with a maximum below the first step",
+            "subsection Time\n set Step control = adaptive\n set Time step "
+            "= 0.01\n set Maximum time step = 0.001\nend\n");
+  try_input(log,
+            "adaptive steps with a tolerance of 0",
+            "subsection Time\n set Step control = adaptive\n set Step "
+            "tolerance = 0\nend\n");
   try_input(
     log,
     "a valid scene",

@@ -153,7 +153,9 @@ cases = [("fluid_driven_small", "fluid driven, fixed stress", "5 steps", 17),
           "5 steps", 12),
          ("single_crack_diffusion_small", "flow only, crack",
           "25 steps", 60),
-         ("flow_3d_small", "flow only, 3D, crack", "10 steps", 25)]
+         ("flow_3d_small", "flow only, 3D, crack", "10 steps", 25),
+         ("adaptive_initiation_small",
+          "pressure driven, adaptive steps, rejections", "3 steps", 7)]
 
 print("same ranks: uninterrupted against killed and resumed")
 for scene, kind, interval, rows in cases:

@@ -69,9 +69,11 @@ namespace hfpd
       return is_saving;
     }
 
-    /// Write the checkpoint to @p path atomically (rank 0; collective).
+    /// Write the checkpoint to @p path atomically (rank 0; collective);
+    /// unless @p durable, without waiting for the disk (the state saved
+    /// before each adaptive step, which only this run reads back).
     void
-    write(const std::string &path) const;
+    write(const std::string &path, const bool durable = true) const;
 
     /// A number that is the same on every rank (rank 0's is written).
     template <typename T>
