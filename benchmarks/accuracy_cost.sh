@@ -5,13 +5,13 @@
 # them).
 # Finished runs are kept under study-results/ and reused on a re-run.
 # Usage (after scripts/hfpd.sh):
-#   bash benchmarks/accuracy_cost.sh ex1|ex2|ex3|ex3_ramp|ex5_paper|ex5|kgd|kgd_remesh [JOBS]
+#   bash benchmarks/accuracy_cost.sh ex1|ex2|ex3|ex3_ramp|ex5_paper|ex5|kgd|kgd_remesh|adaptive_ex1|adaptive_ex2|adaptive_ex5|adaptive_kgd [JOBS]
 # (ex5 compares with ex5_paper's reference run, kgd_remesh with kgd's: run
 # ex5_paper and kgd first.)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 source scripts/ensure_matplotlib.sh
-example=${1:?"which study: ex1, ex2, ex3, ex3_ramp, ex5_paper, ex5, kgd, kgd_remesh"}
+example=${1:?"which study: ex1, ex2, ex3, ex3_ramp, ex5_paper, ex5, kgd, kgd_remesh, adaptive_ex1, adaptive_ex2, adaptive_ex5, adaptive_kgd"}
 jobs=${2:-1}
 hfpd=${HFPD:-build/hfpd} # another build of hfpd, if given
 # study NAME SCENE ARGS...: one study into study-results/NAME (or into
@@ -40,6 +40,12 @@ ex5_box() {
   echo "Geometry/Lower left corner = {-1 - $1/2}, {-1 - $1/2}"
   echo "Geometry/Upper right corner = {1 + $1/2}, {1 + $1/2}"
 }
+# Adaptive steps (issue 20 point 1) against fixed ones: the knob tol is
+# 'Time/Step tolerance' of an adaptive run, 0 for a fixed-step run; dt is
+# the fixed step, or the adaptive run's first step.
+adaptive=(--knob tol - 0 1e-2 1e-3 1e-4
+  --set "Time/Step control = {'adaptive' if tol > 0 else 'fixed'}"
+  --set "Time/Step tolerance = {tol if tol > 0 else 1e-3}")
 case "$example" in
   ex2)
     # Paper Ex. 2 (flow only, exact solution): dx, the time step as T_d
@@ -254,8 +260,66 @@ case "$example" in
       --reference $reference --norm l2 \
       --title "KGD to 5 s, the zone grown and the mesh refined ahead of it"
     ;;
+  adaptive_ex1)
+    # Paper Ex. 1 at the shipped dx = 0.05 m and theta = 1 against
+    # Terzaghi, fixed steps against adaptive ones from the same first step.
+    study adaptive_ex1 prm/consolidation_1d.prm "${adaptive[@]}" \
+      --set "Verification/Check times = 20, 40, 60, 80, 100" \
+      --set "Output/Probe points = " --set "Output/Sample lines = " \
+      --set "Output/Sample times = " --set "Output/Write VTU = false" \
+      --set "Output/Screen = quiet" \
+      --knob dt "Time/Time step" 4 1 0.25 \
+      --baseline "dt=1,tol=0" \
+      --title "Ex. 1: fixed (tol = 0) against adaptive steps, worst |p - p_exact|/P0, settlement"
+    ;;
+  adaptive_ex2)
+    # Paper Ex. 2 (flow only) at dx = 0.01 m against the exact solution,
+    # implicit Euler (the estimate's own scheme) and Crank-Nicolson (the
+    # shipped scene's), fixed steps of T_d 1e-4 to 1.6e-3 against adaptive
+    # ones from the same first step.
+    study adaptive_ex2 prm/single_crack_diffusion_coarse.prm "${adaptive[@]}" \
+      --set "Output/Sample lines = " --set "Output/Sample times = " \
+      --set "Output/Write VTU = false" --set "Output/Screen = quiet" \
+      --knob dt "Time/Time step" 1.515e-6 6.06e-6 2.424e-5 \
+      --knob theta "Time/Theta" 1 0.5 \
+      --baseline "tol=0,dt=1.515e-6,theta=0.5" \
+      --title "Ex. 2: fixed (tol = 0) against adaptive steps, worst |P - P_exact|/P0"
+    ;;
+  adaptive_ex5)
+    # Paper Ex. 5 case 1 on the coarse grid (dx = 0.02 m, one rank per
+    # run) against its own run at the paper's dt = 1 ms, so that the
+    # error is the time step's: fixed steps of 1, 2, 5 and 10 ms against
+    # adaptive ones from 1 ms, with and without a limit on the bonds
+    # broken per step (it resolves the bursts of growth).
+    mapfile -t box < <(ex5_box 0.02)
+    study adaptive_ex5 "${ex5[@]}" --set "${box[0]}" --set "${box[1]}" \
+      --set "Geometry/Grid spacing dx = 0.02" \
+      --knob tol - 0 1e-2 1e-3 1e-4 \
+      --set "Time/Step control = {'adaptive' if tol > 0 else 'fixed'}" \
+      --set "Time/Step tolerance = {tol if tol > 0 else 1e-3}" \
+      --knob dt "Time/Time step" 1e-3 2e-3 5e-3 1e-2 \
+      --knob bonds "Time/Maximum bonds broken per step" 0 10 \
+      --skip "tol > 0 and dt > 1e-3" --skip "tol == 0 and bonds > 0" \
+      --reference "tol=0,dt=1e-3,bonds=0" --norm l2 \
+      --title "Ex. 5 case 1 at dx = 0.02 m against dt = 1 ms: fixed against adaptive steps (l2 over time)"
+    ;;
+  adaptive_kgd)
+    # KGD (prm/kgd.prm) to 5 s on 2 ranks against its run at dt = 5e-3 s:
+    # fixed steps of 5e-3 to 2e-2 s against adaptive ones from 1e-2 s.
+    study adaptive_kgd prm/kgd.prm --ranks 2 \
+      --set "Time/End time = 5" --set "Output/Sample times = " \
+      --set "Verification/Check times = 1, 2, 5" \
+      --set "Output/Write VTU = false" --set "Output/Screen = quiet" \
+      --knob tol - 0 1e-2 1e-3 1e-4 \
+      --set "Time/Step control = {'adaptive' if tol > 0 else 'fixed'}" \
+      --set "Time/Step tolerance = {tol if tol > 0 else 1e-3}" \
+      --knob dt "Time/Time step" 5e-3 1e-2 2e-2 \
+      --skip "tol > 0 and dt != 1e-2" \
+      --reference "tol=0,dt=5e-3" --norm l2 \
+      --title "KGD to 5 s against dt = 5e-3 s: fixed against adaptive steps (l2 over time)"
+    ;;
   *)
-    echo "unknown study '$example' (ex1, ex2, ex3, ex3_ramp, ex5_paper, ex5, kgd, kgd_remesh)" >&2
+    echo "unknown study '$example' (ex1, ex2, ex3, ex3_ramp, ex5_paper, ex5, kgd, kgd_remesh, adaptive_ex1, adaptive_ex2, adaptive_ex5, adaptive_kgd)" >&2
     exit 1
     ;;
 esac

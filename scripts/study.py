@@ -74,6 +74,11 @@ def parse_arguments(argv):
         help="grid: every combination; one-at-a-time: the first value of "
         "each knob is the base, each other value is varied alone")
     parser.add_argument(
+        "--skip", action="append", default=[], metavar="EXPRESSION",
+        help="leave out the settings for which EXPRESSION (of the knobs' "
+        "values as numbers, like a --set template's) is true, e.g. "
+        "'tol > 0 and dt > 1e-3'")
+    parser.add_argument(
         "--set", action="append", default=[], dest="extra",
         metavar="OVERRIDE",
         help="an override passed to every run, 'Subsection/Entry = value'; "
@@ -158,18 +163,28 @@ def as_number(text):
         return text
 
 
-def expand(template, setting):
-    """A --set value with its {expressions} evaluated for this setting."""
+def evaluate(expression, setting):
+    """@p expression with the setting's knob values as numbers and math's
+    functions."""
     names = {name: as_number(value) for name, value in setting.items()}
     namespace = {k: getattr(math, k) for k in dir(math)
                  if not k.startswith("_")}
+    return eval(expression, {"__builtins__": {}, **namespace}, names)
 
-    def evaluate(match):
-        value = eval(match.group(1), {"__builtins__": {}, **namespace},
-                     names)
+
+def expand(template, setting):
+    """A --set value with its {expressions} evaluated for this setting."""
+    def value_of(match):
+        value = evaluate(match.group(1), setting)
         return f"{value:.10g}" if isinstance(value, float) else str(value)
 
-    return re.sub(r"\{([^{}]*)\}", evaluate, template)
+    return re.sub(r"\{([^{}]*)\}", value_of, template)
+
+
+def studied_settings(args):
+    """settings_of() without those a --skip leaves out."""
+    return [s for s in settings_of(args.knobs, args.mode)
+            if not any(evaluate(e, s) for e in args.skip)]
 
 
 def overrides_of(args, setting, results):
@@ -612,7 +627,7 @@ def plot(args, records, points, front, measure_name):
 
 def main(argv=None):
     args = parse_arguments(argv)
-    settings = settings_of(args.knobs, args.mode)
+    settings = studied_settings(args)
     if args.dry_run:
         for setting in settings:
             print(run_name(setting))

@@ -100,11 +100,20 @@ namespace hfpd
                          dt * std::min(factor, control.rejection_factor))};
       }
 
-    // Accepted: the next step, and the history for its estimate. A step
+    // Accepted: the next step, and the history for its estimate. Within
+    // the tolerance the step is kept, bit for bit, until it can grow by the
+    // whole 'Maximum step growth': the solvers keep what depends on dt (the
+    // monolithic step's factors, the flow matrix and its multigrid). A step
     // shortened to land on a stop says nothing against the longer one.
-    double next = e < 0 ? desired : dt * factor;
-    if (shortened && factor >= 1)
-      next = std::max(next, desired);
+    double next = dt;
+    if (e < 0)
+      next = desired;
+    else if (e > control.tolerance)
+      next = dt * factor;
+    else if (shortened)
+      next = desired;
+    else if (factor >= control.max_growth)
+      next = dt * control.max_growth;
     desired     = std::clamp(next, smallest, largest);
     error       = e;
     has_history = bonds_broken == 0;

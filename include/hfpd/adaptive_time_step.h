@@ -9,8 +9,14 @@
 //   e = dt/(2 dt + dt_old) |p^{n+1} - p*|,
 // measured in the max norm over the nodes, relative to the largest |p| of
 // the run so far. It costs no extra solve. For theta < 1 the scheme's own
-// error is smaller, so e bounds it. The next step is dt min(growth,
-// max(0.1, 0.9 sqrt(tol/e))) (the exponent of a first-order estimate).
+// error is smaller, so e bounds it. With f = max(0.1, 0.9 sqrt(tol/e))
+// (the exponent of a first-order estimate), a step with e > tol is
+// followed by dt f; one within the tolerance by dt 'Maximum step growth'
+// where f allows that much, otherwise by the same dt: a step that stays
+// the same lets the solvers reuse what depends on it (the monolithic
+// step's factorisation, the flow's matrix), which growing by a few per
+// cent each step would throw away (on Ex. 1, 23 factorisations in 22
+// steps took 60 % of the run).
 //
 // A step that broke bonds has a jump in p that no step length removes:
 // it gets no estimate, and the next one none either (its predictor would
