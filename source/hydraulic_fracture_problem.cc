@@ -63,6 +63,7 @@ namespace hfpd
     , start(start)
     , step_control(prm)
     , repeat(repeat_step)
+    , parameter_entries(Parameters::entries(prm_handler))
     , checkpoint_interval(
         CheckpointInterval::parse(prm.output.checkpoint_interval))
     , scene(prm)
@@ -574,7 +575,7 @@ namespace hfpd
                                               "Output/Screen",
                                               "Output/Timing",
                                               "Output/Write VTU"};
-    const auto                  now        = Parameters::entries(prm_handler);
+    const auto                 &now        = parameter_entries;
     std::vector<std::string>    paths, values;
     for (const auto &[path, value] : now)
       {

@@ -26,6 +26,7 @@
 #include <hfpd/time_grid.h>
 #include <hfpd/verification/exact_solution_check.h>
 
+#include <map>
 #include <memory>
 #include <string>
 
@@ -165,15 +166,19 @@ namespace hfpd
     bool
     is_quiet() const;
 
-    const Parameters                         &prm;
-    const ParameterHandler                   &prm_handler;
-    MPI_Comm                                  comm;
-    ConditionalOStream                        pcout;
-    TimerOutput                              &timer;
-    const Timer                              &wall;
-    const RunStart                            start;
-    AdaptiveTimeStep<dim>                     step_control;
-    double                                    repeat;
+    const Parameters       &prm;
+    const ParameterHandler &prm_handler;
+    MPI_Comm                comm;
+    ConditionalOStream      pcout;
+    TimerOutput            &timer;
+    const Timer            &wall;
+    const RunStart          start;
+    AdaptiveTimeStep<dim>   step_control;
+    double                  repeat;
+    /// The entries as used, for the checkpoints (the state saved before
+    /// each adaptive step too, where printing and parsing them each time
+    /// was a tenth of the cost).
+    const std::map<std::string, std::string>  parameter_entries;
     const CheckpointInterval                  checkpoint_interval;
     Timer                                     since_checkpoint;
     Scene<dim>                                scene;

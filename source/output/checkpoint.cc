@@ -15,6 +15,7 @@
 #include <fcntl.h>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <numeric>
 #include <sstream>
 #include <unistd.h>
@@ -89,6 +90,52 @@ namespace hfpd
       return -1;
     }
 
+    // Every rank's @p local, concatenated in rank order on rank 0 (empty
+    // elsewhere), as raw bytes: deal.II's Utilities::MPI::gather packs each
+    // part with zlib, which made the state saved before an adaptive step of
+    // Ex. 2 (10,000 nodes) cost 90 ms, 15 times the step itself.
+    template <typename T>
+    std::vector<T>
+    gather_on_root(const MPI_Comm comm, const std::vector<T> &local)
+    {
+      static_assert(std::is_trivially_copyable_v<T>);
+      const unsigned int n_ranks = Utilities::MPI::n_mpi_processes(comm);
+      if (n_ranks == 1)
+        return local;
+      const bool        root  = Utilities::MPI::this_mpi_process(comm) == 0;
+      const std::size_t bytes = local.size() * sizeof(T);
+      if (bytes > std::size_t(std::numeric_limits<int>::max()))
+        throw NumericalError("a checkpoint field of " + std::to_string(bytes) +
+                             " bytes on one rank is beyond MPI's int counts.");
+      int              count = int(bytes);
+      std::vector<int> counts(root ? n_ranks : 0), offsets(counts.size());
+      MPI_Gather(&count, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, comm);
+      std::vector<T> all;
+      if (root)
+        {
+          std::size_t total = 0;
+          for (unsigned int r = 0; r < n_ranks; ++r)
+            {
+              if (total > std::size_t(std::numeric_limits<int>::max()))
+                throw NumericalError(
+                  "a checkpoint field beyond MPI's int counts.");
+              offsets[r] = int(total);
+              total += counts[r];
+            }
+          all.resize(total / sizeof(T));
+        }
+      MPI_Gatherv(local.data(),
+                  count,
+                  MPI_BYTE,
+                  all.data(),
+                  counts.data(),
+                  offsets.data(),
+                  MPI_BYTE,
+                  0,
+                  comm);
+      return all;
+    }
+
     void
     write_all(const int fd, const std::string &bytes, const std::string &path)
     {
@@ -132,6 +179,14 @@ namespace hfpd
     read(path, [&](boost::archive::binary_iarchive &in) {
       in >> numbers >> words >> nodes >> pairs >> cells;
     });
+    // Sorted here, for the look-ups, rather than each time one is saved:
+    // the state saved before every adaptive step is read back only when a
+    // step is rejected.
+    for (auto &[name, data] : nodes)
+      sort_blocks(data.keys, dim, &data.values, data.n_components);
+    for (auto &[name, keys] : pairs)
+      sort_blocks(keys, 2 * dim, nullptr, 0);
+    sort_blocks(cells, dim + 1, nullptr, 0);
     for (std::size_t c = dim; c < cells.size(); c += dim + 1)
       cell_sides.push_back(cells[c]);
     std::sort(cell_sides.begin(), cell_sides.end());
@@ -262,21 +317,11 @@ namespace hfpd
         for (const auto &p : points)
           for (const auto k : key(p))
             keys.push_back(k);
-        const auto all_keys   = Utilities::MPI::gather(comm, keys, 0);
-        const auto all_values = Utilities::MPI::gather(comm, v, 0);
-        NodeData   data;
+        NodeData data;
         data.n_components = n_components;
-        for (unsigned int r = 0; r < all_keys.size(); ++r)
-          {
-            data.keys.insert(data.keys.end(),
-                             all_keys[r].begin(),
-                             all_keys[r].end());
-            data.values.insert(data.values.end(),
-                               all_values[r].begin(),
-                               all_values[r].end());
-          }
-        sort_blocks(data.keys, dim, &data.values, n_components);
-        nodes[name] = std::move(data);
+        data.keys         = gather_on_root(comm, keys);
+        data.values       = gather_on_root(comm, v);
+        nodes[name]       = std::move(data);
         return;
       }
     const auto it = nodes.find(name);
@@ -404,11 +449,7 @@ namespace hfpd
       for (const auto &p : {a, b})
         for (const auto k : key(p))
           keys.push_back(k);
-    std::vector<std::int64_t> all;
-    for (const auto &part : Utilities::MPI::gather(comm, keys, 0))
-      all.insert(all.end(), part.begin(), part.end());
-    sort_blocks(all, 2 * dim, nullptr, 0);
-    pairs[name] = std::move(all);
+    pairs[name] = gather_on_root(comm, keys);
   }
 
   template <int dim>
@@ -439,10 +480,8 @@ namespace hfpd
             owned_cells.push_back(k);
           owned_cells.push_back(std::llround(box.side_length(0) / quantum));
         }
-    std::vector<std::int64_t> all_cells;
-    for (const auto &part : Utilities::MPI::gather(comm, owned_cells, 0))
-      all_cells.insert(all_cells.end(), part.begin(), part.end());
-    sort_blocks(all_cells, dim + 1, nullptr, 0);
+    const std::vector<std::int64_t> all_cells =
+      gather_on_root(comm, owned_cells);
     std::string failure;
     if (Utilities::MPI::this_mpi_process(comm) == 0)
       try

@@ -86,8 +86,12 @@ def files(out):
 
 
 def summary(stdout):
+    # An adaptive run's rejections are printed as they happen: those before
+    # the checkpoint are the killed run's (statistics.csv's rejected_steps
+    # counts them in both).
     return "\n".join(l for l in stdout.splitlines()
-                     if not l.startswith("hfpd: resumed from"))
+                     if not l.startswith("hfpd: resumed from")
+                     and not re.match(r"step \d+ \(t = .*\): rejected, ", l))
 
 
 def numbers_agree(a, b):

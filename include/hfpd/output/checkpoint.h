@@ -162,7 +162,7 @@ namespace hfpd
     struct NodeData
     {
       unsigned int              n_components = 0;
-      std::vector<std::int64_t> keys; // dim per node, sorted by node
+      std::vector<std::int64_t> keys; // dim per node, sorted once loaded
       std::vector<double>       values;
 
       template <class Archive>
@@ -196,7 +196,7 @@ namespace hfpd
     std::map<std::string, NodeData>                  nodes;
     std::map<std::string, std::vector<std::int64_t>> pairs; // 2 dim per pair
     /// The checkpoint mesh's active cells: dim keys of the lower corner and
-    /// the side (in keys) each, sorted.
+    /// the side (in keys) each, sorted once loaded.
     std::vector<std::int64_t> cells;
     /// The sides of those cells, each once, ascending.
     std::vector<std::int64_t> cell_sides;
