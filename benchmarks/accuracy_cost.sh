@@ -289,16 +289,20 @@ case "$example" in
     # Paper Ex. 5 case 1 on the coarse grid (dx = 0.02 m, one rank per
     # run) against its own run at the paper's dt = 1 ms, so that the
     # error is the time step's: fixed steps of 1, 2, 5 and 10 ms against
-    # adaptive ones from 1 ms, with and without a limit on the bonds
-    # broken per step (it resolves the bursts of growth).
+    # adaptive ones from 1 ms (BONDS=10 adds runs with a limit on the bonds
+    # broken per step, which resolves the bursts of growth). The smallest step
+    # is 0.1 ms: the start's pressure transient asks for steps of 1e-6 s,
+    # at which the fixed-stress iteration does not converge (every
+    # adaptive run stopped there with the default 1e-6 s).
     mapfile -t box < <(ex5_box 0.02)
     study adaptive_ex5 "${ex5[@]}" --set "${box[0]}" --set "${box[1]}" \
       --set "Geometry/Grid spacing dx = 0.02" \
+      --set "Time/Minimum time step = 1e-4" \
       --knob tol - 0 1e-2 1e-3 1e-4 \
       --set "Time/Step control = {'adaptive' if tol > 0 else 'fixed'}" \
       --set "Time/Step tolerance = {tol if tol > 0 else 1e-3}" \
       --knob dt "Time/Time step" 1e-3 2e-3 5e-3 1e-2 \
-      --knob bonds "Time/Maximum bonds broken per step" 0 10 \
+      --knob bonds "Time/Maximum bonds broken per step" 0 ${BONDS:-} \
       --skip "tol > 0 and dt > 1e-3" --skip "tol == 0 and bonds > 0" \
       --reference "tol=0,dt=1e-3,bonds=0" --norm l2 \
       --title "Ex. 5 case 1 at dx = 0.02 m against dt = 1 ms: fixed against adaptive steps (l2 over time)"

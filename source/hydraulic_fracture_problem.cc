@@ -327,13 +327,7 @@ namespace hfpd
         // (without waiting for the disk) to repeat it from.
         if (adaptive)
           {
-            TimerOutput::Scope t(timer, "checkpoint");
-            Checkpoint<dim>    saved(flow.dof_handler(),
-                                  scene.lower_left,
-                                  scene.dx,
-                                  comm);
-            serialize(saved, time);
-            saved.write(rollback_path(), false);
+            write_checkpoint(time, rollback_path(), false);
             step_control.begin_step(flow.pressure());
           }
         try
@@ -522,7 +516,9 @@ namespace hfpd
 
   template <int dim>
   void
-  HydraulicFractureProblem<dim>::write_checkpoint(TimeGrid &time)
+  HydraulicFractureProblem<dim>::write_checkpoint(TimeGrid          &time,
+                                                  const std::string &path,
+                                                  const bool         durable)
   {
     TimerOutput::Scope t(timer, "checkpoint");
     Checkpoint<dim>    checkpoint(flow.dof_handler(),
@@ -530,7 +526,7 @@ namespace hfpd
                                scene.dx,
                                comm);
     serialize(checkpoint, time);
-    checkpoint.write(checkpoint_path());
+    checkpoint.write(path.empty() ? checkpoint_path() : path, durable);
   }
 
   template <int dim>

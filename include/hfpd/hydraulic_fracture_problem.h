@@ -128,8 +128,12 @@ namespace hfpd
     /// RunStart::resume finds none.
     bool
     resume_from_checkpoint(TimeGrid &time);
+    /// To checkpoint_path() unless @p path is given; @p durable:
+    /// Checkpoint::write().
     void
-    write_checkpoint(TimeGrid &time);
+    write_checkpoint(TimeGrid          &time,
+                     const std::string &path    = "",
+                     const bool         durable = true);
     /// Whether a checkpoint is due after @p step (the same on every rank).
     bool
     checkpoint_due(const unsigned int step) const;

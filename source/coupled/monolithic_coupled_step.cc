@@ -281,9 +281,16 @@ namespace hfpd
     else if (!biot_assembled || properties_changed)
       biot.assemble(coupling);
     biot_assembled = true;
-    if (dt != jacobian_dt)
+    // A new step length changes the fluid block S + theta dt H only: the
+    // old factors are tried as a chord iteration too, and undone where
+    // they do not contract (a step twice as long, typically). A step
+    // shortened to land on a sample time and the one after it, back at
+    // the old length, then need no factorisation (adaptive steps change
+    // dt often). Not from the undrained step's factors (dt = 0), nor with
+    // a force plate, whose unit response needs exact factors.
+    if (dt != jacobian_dt && (jacobian_dt <= 0 || solid.has_force_plate()))
       jacobian_current = false;
-    else if (rebuilt || properties_changed ||
+    else if (dt != jacobian_dt || rebuilt || properties_changed ||
              solid.tangent_revision() != jacobian_revision)
       jacobian_stale = true;
 
