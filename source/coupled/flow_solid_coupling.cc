@@ -93,6 +93,7 @@ namespace hfpd
     report.solid.solves += r.solves;
     report.solid.iterations += r.iterations;
     report.solid.linear_iterations += r.linear_iterations;
+    report.solid.multigrid_setups += r.multigrid_setups;
     report.solid.bonds_broken += r.bonds_broken;
     report.solid.frozen_nodes = r.frozen_nodes;
     report.solid.cascade_capped =

@@ -25,7 +25,18 @@ namespace hfpd
     : problem(problem)
     , matrix_free(problem.parameters().solid.newton_operator ==
                   NewtonOperator::matrix_free)
+    , reuse(problem.parameters().solid.multigrid_reuse,
+            problem.parameters().solid.multigrid_reuse_factor)
   {
+    // The assembled operator is the matrix the hierarchy is built on (or,
+    // on a graded mesh, its condensed copy, which each assembly replaces):
+    // a kept hierarchy would need a second matrix.
+    if (!matrix_free && problem.parameters().solid.reuses_multigrid())
+      throw InputError(
+        "entry 'Solid/Multigrid reuse' keeps the multigrid, which needs "
+        "'Solid/Newton operator' = matrix free (the CG applies the current "
+        "tangent without the matrix the kept multigrid was built on); use "
+        "'rebuild every time' with 'assembled'.");
     if (matrix_free)
       tangent = std::make_unique<OsbTangentOperator<dim>>(problem);
   }
@@ -289,6 +300,21 @@ namespace hfpd
   }
 
   template <int dim>
+  void
+  NewtonAmgSolver<dim>::set_up(SolidSolveResult &result)
+  {
+    {
+      const auto scope = section(problem.timer(), "solid: tangent assembly");
+      assemble();
+    }
+    const auto scope = section(problem.timer(), "solid: AMG set-up");
+    build_preconditioner();
+    amg_revision = problem.tangent_revision();
+    reuse.built();
+    ++result.multigrid_setups;
+  }
+
+  template <int dim>
   const TrilinosWrappers::SparseMatrix &
   NewtonAmgSolver<dim>::system_matrix() const
   {
@@ -324,17 +350,11 @@ namespace hfpd
             // falls by 60 MB with plain aggregation).
             malloc_trim(0);
           }
-        if (problem.tangent_revision() != amg_revision || !amg)
-          {
-            {
-              const auto scope =
-                section(problem.timer(), "solid: tangent assembly");
-              assemble();
-            }
-            const auto scope = section(problem.timer(), "solid: AMG set-up");
-            build_preconditioner();
-            amg_revision = problem.tangent_revision();
-          }
+        // A hierarchy kept from an older tangent (matrix free: the CG
+        // applies the current one) stays while the monitor allows it.
+        if (!amg ||
+            (problem.tangent_revision() != amg_revision && !reuse.keep(step)))
+          set_up(result);
         TrilinosWrappers::MPI::Vector rhs(owned_dofs, solid.communicator()),
           increment(owned_dofs, solid.communicator());
         for (std::size_t i = 0; i < n_owned; ++i)
@@ -343,11 +363,18 @@ namespace hfpd
         rhs.compress(VectorOperation::insert);
         // The linear solve only needs to beat the Newton tolerance, or,
         // inexact, to cut the residual by the reduction asked for.
-        SolverControl control(problem.parameters().solid.max_cg_iterations,
-                              std::max(0.1 * tol * scale,
-                                       reduction * result.residual),
-                              false,
-                              false);
+        const unsigned int max_cg =
+          problem.parameters().solid.max_cg_iterations;
+        const double target =
+          std::max(0.1 * tol * scale, reduction * result.residual);
+        const double  initial = rhs.l2_norm();
+        bool          reused  = problem.tangent_revision() != amg_revision;
+        SolverControl control(
+          reused ? std::min(max_cg, reuse.iteration_limit(initial, target)) :
+                   max_cg,
+          target,
+          false,
+          false);
         // deal.II's CG rather than AztecOO's: AztecOO recomputes the
         // matrix's infinity norm (a full pass over the wide PD rows, which
         // Epetra does not cache) and sets itself up at every solve. On the
@@ -355,29 +382,45 @@ namespace hfpd
         // solid's CG time fell from 28.7 s to 16.0 s (30 steps, 2 ranks).
         // A hybrid solid's spliced tangent is not symmetric: GMRES,
         // preconditioned from the right so that it measures the true
-        // residual.
+        // residual. False when it does not converge.
         const auto linear_solve = [&](const auto &K) {
-          if (solid.has_finite_element_nodes())
-            SolverGMRES<TrilinosWrappers::MPI::Vector>(
-              control,
-              typename SolverGMRES<
-                TrilinosWrappers::MPI::Vector>::AdditionalData(100, true))
-              .solve(K, increment, rhs, *amg);
-          else
-            SolverCG<TrilinosWrappers::MPI::Vector>(control).solve(K,
-                                                                   increment,
-                                                                   rhs,
-                                                                   *amg);
+          try
+            {
+              if (solid.has_finite_element_nodes())
+                SolverGMRES<TrilinosWrappers::MPI::Vector>(
+                  control,
+                  typename SolverGMRES<
+                    TrilinosWrappers::MPI::Vector>::AdditionalData(100, true))
+                  .solve(K, increment, rhs, *amg);
+              else
+                SolverCG<TrilinosWrappers::MPI::Vector>(control).solve(
+                  K, increment, rhs, *amg);
+              return true;
+            }
+          catch (const std::exception &)
+            {
+              return false;
+            }
         };
-        try
+        const auto converged = [&]() {
+          const auto scope = section(problem.timer(), "solid: linear solve");
+          return matrix_free ? linear_solve(*tangent) :
+                               linear_solve(system_matrix());
+        };
+        bool done = converged();
+        if (!done && reused)
           {
-            const auto scope = section(problem.timer(), "solid: linear solve");
-            if (matrix_free)
-              linear_solve(*tangent);
-            else
-              linear_solve(system_matrix());
+            // The kept hierarchy has become too slow for the tangent (or
+            // failed on it): its iterations were spent, the solve starts
+            // again from zero on a fresh one, as without reuse.
+            result.linear_iterations += control.last_step();
+            set_up(result);
+            reused    = false;
+            increment = 0;
+            control   = SolverControl(max_cg, target, false, false);
+            done      = converged();
           }
-        catch (const std::exception &)
+        if (!done)
           {
             if (!std::isfinite(control.last_value()))
               throw NumericalError(
@@ -396,6 +439,10 @@ namespace hfpd
               " iterations ('Solid/Maximum CG iterations'); last |r| = " +
               std::to_string(control.last_value()) + ".");
           }
+        if (!reused)
+          reuse.record_fresh(control.last_step(),
+                             initial,
+                             control.last_value());
         result.linear_iterations += control.last_step();
         for (std::size_t i = 0; i < n_owned; ++i)
           for (unsigned int d = 0; d < dim; ++d)

@@ -350,6 +350,7 @@ namespace hfpd
         const auto result        = newton->solve(u, scale, step, t, reduction);
         report.iterations        = result.iterations;
         report.linear_iterations = result.linear_iterations;
+        report.multigrid_setups  = result.multigrid_setups;
         report.residual          = result.residual / scale;
       }
     else
@@ -410,6 +411,7 @@ namespace hfpd
                                 adr->solve(plate_response, scale, step, t);
         report.iterations += result.iterations;
         report.linear_iterations += result.linear_iterations;
+        report.multigrid_setups += result.multigrid_setups;
         residual(plate_response, r);
         plate_stiffness = bcs.plate_reaction(cached_force);
         std::swap(external, loads);
@@ -487,6 +489,7 @@ namespace hfpd
         total.solves += once.solves;
         total.iterations += once.iterations;
         total.linear_iterations += once.linear_iterations;
+        total.multigrid_setups += once.multigrid_setups;
         total.residual     = once.residual;
         const auto changes = break_bonds();
         total.bonds_broken += changes.bonds_broken;

@@ -144,6 +144,40 @@ namespace hfpd
         {MultigridAggregation::plain, "plain"}});
     add_selection(
       prm,
+      "Multigrid reuse",
+      multigrid_reuse,
+      "When 'newton amg' sets its multigrid up again. The tangent changes "
+      "only when bonds break or the PD zone grows, so the hierarchy is kept "
+      "over the steps in between either way. 'rebuild every time': a new "
+      "set-up after each breaking round that changed the tangent. 'reuse "
+      "while fast': the hierarchy built before the bonds broke keeps "
+      "preconditioning the CG on the current tangent (applied matrix free) "
+      "as long as the CG needs at most 'Multigrid reuse iteration factor' "
+      "times the iterations per tenfold reduction that it took on the "
+      "tangent it was built for; a CG that needs more is stopped there, and "
+      "the multigrid is set up on the current tangent and the solve done "
+      "again. 'reuse within a step': the same, but only over the breaking "
+      "rounds of one step; the next step that solves starts with a new "
+      "set-up. A grown PD zone always sets it up again (the pattern "
+      "changes). Same solution to the CG tolerance; the steps' statistics "
+      "gain a column 'solid_multigrid_setups'. On Ex. 5 case 1 a kept "
+      "hierarchy saved most set-ups but not time (doc/benchmarks.md, "
+      "section 3). Needs 'Newton operator = matrix free'.",
+      SelectionNames<MultigridReuse>{
+        {MultigridReuse::rebuild_every_time, "rebuild every time"},
+        {MultigridReuse::reuse_within_step, "reuse within a step"},
+        {MultigridReuse::reuse_while_fast, "reuse while fast"}});
+    prm.add_parameter(
+      "Multigrid reuse iteration factor",
+      multigrid_reuse_factor,
+      "For 'Multigrid reuse' = reuse while fast or within a step: how many "
+      "times the CG iterations of a freshly set-up multigrid (per tenfold "
+      "reduction of the residual, averaged over its solves on the tangent "
+      "it was built for) a kept one may take, and at least one iteration "
+      "more, before it is set up again.",
+      Double(1, 100));
+    add_selection(
+      prm,
       "Pore pressure force",
       pore_pressure_force,
       "How the pore pressure loads the skeleton, and how the fluid measures "

@@ -17,6 +17,7 @@
 #include <hfpd/point_evaluator.h>
 #include <hfpd/scene_kinds/scene_kind.h>
 
+#include <algorithm>
 #include <iomanip>
 #include <limits>
 #include <memory>
@@ -141,6 +142,12 @@ namespace hfpd
                                             "coupling_iterations"};
         if (dim == 3)
           columns.insert(columns.begin() + 3, "crack_radius");
+        if (prm.solid.reuses_multigrid())
+          columns.insert(std::find(columns.begin(),
+                                   columns.end(),
+                                   "solid_cg_iterations") +
+                           1,
+                         "solid_multigrid_setups");
         for (const char *c : {"crack_opening_volume", "crack_volume_balance"})
           columns.emplace_back(c);
         return columns;
@@ -219,6 +226,15 @@ namespace hfpd
             state.radius = crack_radius();
             columns.insert(columns.begin() + 3, {"crack_radius", state.radius});
           }
+        if (prm.solid.reuses_multigrid())
+          columns.insert(std::find_if(columns.begin(),
+                                      columns.end(),
+                                      [](const auto &c) {
+                                        return c.first == "solid_cg_iterations";
+                                      }) +
+                           1,
+                         {"solid_multigrid_setups",
+                          double(report.solid.multigrid_setups)});
         const double v = crack_volume(u);
         const double balance =
           injected_volume > 0 ? (injected_volume - v) / injected_volume : 0.;

@@ -67,14 +67,17 @@ namespace hfpd
       std::vector<std::string>
       statistics_columns() const override
       {
-        return {"crack_pressure",
-                "solid_solves",
-                "solid_iterations",
-                "solid_cg_iterations",
-                "bonds_broken",
-                "frozen_nodes",
-                "fracture_zone_x_min",
-                "fracture_zone_x_max"};
+        std::vector<std::string> columns = {"crack_pressure",
+                                            "solid_solves",
+                                            "solid_iterations",
+                                            "solid_cg_iterations",
+                                            "bonds_broken",
+                                            "frozen_nodes",
+                                            "fracture_zone_x_min",
+                                            "fracture_zone_x_max"};
+        if (prm.solid.reuses_multigrid())
+          columns.insert(columns.begin() + 4, "solid_multigrid_setups");
+        return columns;
       }
 
       StepResult<dim>
@@ -137,14 +140,20 @@ namespace hfpd
           FractureZoneCluster<dim>::x_extent(fields->tria,
                                              fields->coupling,
                                              fields->scene.dx);
-        return {{"crack_pressure", crack_pressure(time)},
-                {"solid_solves", double(solid.solves)},
-                {"solid_iterations", double(solid.iterations)},
-                {"solid_cg_iterations", double(solid.linear_iterations)},
-                {"bonds_broken", double(solid.bonds_broken)},
-                {"frozen_nodes", double(solid.frozen_nodes)},
-                {"fracture_zone_x_min", extent.first},
-                {"fracture_zone_x_max", extent.second}};
+        std::vector<std::pair<std::string, double>> columns = {
+          {"crack_pressure", crack_pressure(time)},
+          {"solid_solves", double(solid.solves)},
+          {"solid_iterations", double(solid.iterations)},
+          {"solid_cg_iterations", double(solid.linear_iterations)},
+          {"bonds_broken", double(solid.bonds_broken)},
+          {"frozen_nodes", double(solid.frozen_nodes)},
+          {"fracture_zone_x_min", extent.first},
+          {"fracture_zone_x_max", extent.second}};
+        if (prm.solid.reuses_multigrid())
+          columns.insert(columns.begin() + 4,
+                         {"solid_multigrid_setups",
+                          double(solid.multigrid_setups)});
+        return columns;
       }
 
       void

@@ -7,6 +7,7 @@
 #include <deal.II/lac/trilinos_sparse_matrix.h>
 #include <deal.II/lac/trilinos_vector.h>
 
+#include <hfpd/peridynamics/multigrid_reuse_monitor.h>
 #include <hfpd/peridynamics/osb_tangent_operator.h>
 #include <hfpd/peridynamics/quasi_static_solver.h>
 
@@ -24,8 +25,11 @@ namespace hfpd
   /// zero columns at the frozen components, and solved by CG with ML
   /// smoothed aggregation given the rigid-body modes (translations and
   /// rotations), as physics.md section 3 says. The pattern is built once
-  /// (broken bonds included); values and the multigrid hierarchy are
-  /// rebuilt only when bonds break.
+  /// (broken bonds included) and again when the PD zone grows; values and
+  /// the multigrid hierarchy are rebuilt only when the tangent changes
+  /// (bonds broke, the zone grew), at the first Newton step after it; with
+  /// a 'Solid/Multigrid reuse' that keeps it, only once the kept hierarchy
+  /// has become too slow or the step ends (MultigridReuseMonitor).
   ///
   /// With 'Solid/Newton operator = matrix free' the CG applies K through
   /// the force state (OsbTangentOperator) and the matrix holds only K's
@@ -60,6 +64,10 @@ namespace hfpd
     assemble();
     void
     build_preconditioner();
+    /// assemble() and build_preconditioner() for the current tangent,
+    /// counted in @p result.
+    void
+    set_up(SolidSolveResult &result);
     /// The matrix the multigrid is built on: condensed or matrix.
     const TrilinosWrappers::SparseMatrix &
     system_matrix() const;
@@ -76,7 +84,8 @@ namespace hfpd
     TrilinosWrappers::SparseMatrix                     condensed, prolongation;
     std::unique_ptr<TrilinosWrappers::PreconditionAMG> amg;
     unsigned int amg_revision = 0; // the tangent revision amg is built for
-    std::vector<double> null_space;
+    MultigridReuseMonitor reuse;
+    std::vector<double>   null_space;
     /// Column of DoF dim k + d (k a local node) in the matrix's local
     /// column numbering, -1 where node k couples to no owned node.
     std::vector<int> local_column;

@@ -24,6 +24,7 @@ namespace hfpd
   {
     unsigned int iterations        = 0;
     unsigned int linear_iterations = 0; // CG (Newton only)
+    unsigned int multigrid_setups  = 0; // (Newton only)
     double       residual          = 0; // |r| at the end
   };
 
@@ -73,6 +74,7 @@ namespace hfpd
       unsigned int            solves            = 0; // one per cascade round
       unsigned int            iterations        = 0; // Newton or ADR, summed
       unsigned int            linear_iterations = 0; // CG, summed
+      unsigned int            multigrid_setups  = 0; // Newton's, summed
       types::global_dof_index bonds_broken      = 0;
       types::global_dof_index frozen_nodes      = 0;
       bool                    cascade_capped    = false;

@@ -69,6 +69,14 @@ namespace hfpd
     plain
   };
 
+  /// When 'newton amg' sets its multigrid up again after bonds broke.
+  enum class MultigridReuse
+  {
+    rebuild_every_time,
+    reuse_within_step,
+    reuse_while_fast
+  };
+
   /// How the pore pressure loads the skeleton.
   enum class PorePressureForce
   {
@@ -84,6 +92,8 @@ namespace hfpd
     SolidSolver          solver                = SolidSolver::newton_amg;
     NewtonOperator       newton_operator       = NewtonOperator::matrix_free;
     MultigridAggregation multigrid_aggregation = MultigridAggregation::smoothed;
+    MultigridReuse       multigrid_reuse = MultigridReuse::rebuild_every_time;
+    double               multigrid_reuse_factor = 2;
     PorePressureForce    pore_pressure_force   = PorePressureForce::peridynamic;
     BrokenBondPressure   broken_bond_pressure  = BrokenBondPressure::larger_end;
     double               residual_tolerance    = 1e-8;
@@ -92,6 +102,15 @@ namespace hfpd
     unsigned int         max_cascade_rounds    = 500;
     double               detach_damage         = 0.7;
     unsigned int         max_cg_iterations     = 2000;
+
+    /// Whether Newton's multigrid is kept after bonds broke: the scene
+    /// kinds then report its set-ups per step.
+    bool
+    reuses_multigrid() const
+    {
+      return solver == SolidSolver::newton_amg &&
+             multigrid_reuse != MultigridReuse::rebuild_every_time;
+    }
 
     void
     add_parameters(ParameterHandler &prm);
