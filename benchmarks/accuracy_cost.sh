@@ -2,7 +2,7 @@
 # Accuracy against cost, made by scripts/study.py: one study per example,
 # its CSV and table into doc/accuracy_cost_EXAMPLE.csv and .md and its plot
 # into doc/figures/accuracy_cost_EXAMPLE.png (doc/accuracy_cost.md shows
-# them).
+# them; the adaptive_* ones doc/accuracy_cost_adaptive.md).
 # Finished runs are kept under study-results/ and reused on a re-run.
 # Usage (after scripts/hfpd.sh):
 #   bash benchmarks/accuracy_cost.sh ex1|ex2|ex3|ex3_ramp|ex5_paper|ex5|kgd|kgd_remesh|adaptive_ex1|adaptive_ex2|adaptive_ex5|adaptive_kgd [JOBS]

@@ -40,3 +40,11 @@ add_test(NAME scripts/restart_kill_loop
     ${CMAKE_CURRENT_BINARY_DIR}/restart_kill_loop ${DEAL_II_MPIEXEC})
 set_tests_properties(scripts/restart_kill_loop PROPERTIES TIMEOUT 600
   PROCESSORS 2)
+
+# The VTU reader against the scene's own printed opening (1 and 2 ranks),
+# and the 3D picture script.
+add_test(NAME scripts/vtu_pictures
+  COMMAND ${HFPD_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/vtu_pictures.py
+    ${CMAKE_SOURCE_DIR} $<TARGET_FILE:hfpd>
+    ${CMAKE_CURRENT_BINARY_DIR}/vtu_pictures ${DEAL_II_MPIEXEC})
+set_tests_properties(scripts/vtu_pictures PROPERTIES TIMEOUT 300 PROCESSORS 2)
