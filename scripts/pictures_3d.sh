@@ -8,6 +8,7 @@
 # The fluid-driven penny (prm/penny_injection.prm, 20 min and more) is
 # drawn from the results of scripts/verify_penny_injection.sh instead:
 #   bash scripts/pictures_3d.sh penny_injection
+# PLOT_ONLY=1 draws the figures from the runs of an earlier call.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
@@ -15,6 +16,7 @@ source scripts/ensure_matplotlib.sh
 hfpd=${HFPD:-./build/hfpd}
 results=hfpd-results/pictures_3d
 run() { # SCENE: its run with VTU output, into $results/SCENE
+  [ -z "${PLOT_ONLY:-}" ] || return 0
   mkdir -p "$results/$1"
   mpirun -np 2 "$hfpd" "prm/$1.prm" --set "Scene/Output directory = $results/$1" \
     --set "Output/Write VTU = true" --set "Output/Screen = quiet" \
@@ -52,8 +54,8 @@ for scene in "${scenes[@]}"; do
       run "$scene"
       plot "$scene" "$results/$scene" \
         "prm/consolidation_3d.prm: Ex. 1 in 3D, the column at t = 100 s" \
-        "mesh:pressure@y=0:1e-3:kPa" "mesh:u_z@y=0:1e6:um" \
-        "pd:displacement:2@y=0:1e6:um" ;;
+        "mesh:pressure@y=0:1e-3:kPa" "mesh:u_x@y=0:1e6:um" \
+        "pd:displacement:0@y=0:1e6:um" ;;
     penny_injection)
       plot "$scene" hfpd-results/penny_injection \
         "prm/penny_injection.prm: the fluid-driven penny at its last output" \

@@ -26,6 +26,26 @@ import vtu_reader  # noqa: E402
 AXES = {"x": 0, "y": 1, "z": 2}
 
 
+def local_spacing(x, y):
+    """Each point's distance to its nearest neighbours along its row and
+    its column (the smaller of the two; a point alone on both: the
+    largest spacing found)."""
+    spacing = numpy.full(len(x), numpy.inf)
+    for along, across in ((x, y), (y, x)):
+        key = numpy.round(across, 9)
+        order = numpy.lexsort((along, key))
+        a, k = along[order], key[order]
+        gap = numpy.diff(a)
+        same = (numpy.diff(k) == 0) & (gap > 1e-12)
+        left = numpy.where(same, gap, numpy.inf)
+        near = numpy.minimum(numpy.append(left, numpy.inf),
+                             numpy.insert(left, 0, numpy.inf))
+        spacing[order] = numpy.minimum(spacing[order], near)
+    finite = numpy.isfinite(spacing)
+    spacing[~finite] = spacing[finite].max() if finite.any() else 1.0
+    return spacing
+
+
 def panel(ax, results, spec):
     what, where = spec.split("@")
     source, field, *component = what.split(":")
@@ -48,15 +68,30 @@ def panel(ax, results, spec):
     u, v = [b for b in range(3) if b != a]
     x, y = points[on_plane, u], points[on_plane, v]
     c = values[on_plane] * scale
-    # Markers that tile the plane: the smallest spacing of the points.
-    spacing = numpy.diff(numpy.unique(numpy.round(x, 9)))
-    spacing = spacing[spacing > 0].min() if spacing.size else 1.0
-    width = ax.get_position().width * ax.figure.get_figwidth() * 72
-    span = max(x.max() - x.min(), y.max() - y.min()) + spacing
-    size = (width * spacing / span) ** 2
-    image = ax.scatter(x, y, c=c, s=size, marker="s", cmap="viridis",
-                       linewidths=0)
-    ax.set_aspect("equal")
+    # Markers that tile the plane: each point's spacing on a graded mesh,
+    # the coarse ones drawn first.
+    # A long, thin plane (a column) is drawn stretched, not to scale.
+    spacing = local_spacing(x, y)
+    order = numpy.argsort(-spacing)
+    span_x = x.max() - x.min() + spacing.max()
+    span_y = y.max() - y.min() + spacing.max()
+    to_scale = max(span_x, span_y) < 4 * min(span_x, span_y)
+    box = ax.get_position()
+    width = box.width * ax.figure.get_figwidth() * 72
+    height = box.height * ax.figure.get_figheight() * 72
+    if to_scale:
+        points_per_metre = min(width, height) / max(span_x, span_y)
+        size = (points_per_metre * spacing) ** 2
+        image = ax.scatter(x[order], y[order], c=c[order], s=size[order],
+                           marker="s", cmap="viridis", linewidths=0)
+        ax.set_aspect("equal")
+    else:
+        # Interpolated over a triangulation of the distinct points (a mesh
+        # vertex is written once per cell around it).
+        _, first = numpy.unique(numpy.round(numpy.c_[x, y], 9), axis=0,
+                                return_index=True)
+        image = ax.tripcolor(x[first], y[first], c[first], shading="gouraud",
+                             cmap="viridis")
     ax.set_xlabel("xyz"[u] + " [m]")
     ax.set_ylabel("xyz"[v] + " [m]")
     name = field + ("[%s]" % "xyz"[int(component[0])] if component else "")
