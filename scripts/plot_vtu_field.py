@@ -7,63 +7,26 @@ Reads every piece of the record, takes the points and the named point field
 3D, --slice z=0.02 (or x=..., y=...) keeps the points within 1e-6 of that
 plane and draws the field over the other two coordinates.
 """
-import base64
-import struct
 import sys
-import xml.etree.ElementTree as ET
-import zlib
 from pathlib import Path
 
 import matplotlib
 
 matplotlib.use("Agg")
-import matplotlib.pyplot as plt
-import matplotlib.tri as mtri
+import matplotlib.pyplot as plt  # noqa: E402
+import matplotlib.tri as mtri  # noqa: E402
 
-
-def decode(text, dtype):
-    """deal.II's binary DataArray: a base64 header of uint32 (blocks, block
-    size, last block size, compressed sizes...) then the zlib blocks."""
-    text = text.strip()
-    first = base64.b64decode(text[:24])
-    n_blocks = struct.unpack("<I", first[:4])[0]
-    header_len = 4 * (3 + n_blocks)
-    header_b64 = ((header_len + 2) // 3) * 4
-    header = base64.b64decode(text[:header_b64])
-    sizes = struct.unpack("<%dI" % n_blocks, header[12:12 + 4 * n_blocks])
-    data = base64.b64decode(text[header_b64:])
-    raw, offset = b"", 0
-    for s in sizes:
-        raw += zlib.decompress(data[offset:offset + s])
-        offset += s
-    code = {"Float32": "f", "Float64": "d"}[dtype]
-    return struct.unpack("<%d%s" % (len(raw) // struct.calcsize(code), code), raw)
-
-
-def read_piece(path, field):
-    root = ET.parse(path).getroot()
-    piece = root.find(".//Piece")
-    points = piece.find("Points/DataArray")
-    xyz = decode(points.text, points.get("type"))
-    values = None
-    for array in piece.find("PointData"):
-        if array.get("Name") == field:
-            values = decode(array.text, array.get("type"))
-    if values is None:
-        sys.exit(f"no point field '{field}' in {path}")
-    return xyz[0::3], xyz[1::3], xyz[2::3], values
+sys.path.insert(0, str(Path(__file__).parent))
+import vtu_reader  # noqa: E402
 
 
 def read_record(pvtu, field):
     """All pieces of a .pvtu record: x, y, z and the named point field."""
-    xs, ys, zs, vs = [], [], [], []
-    for piece in ET.parse(pvtu).getroot().iter("Piece"):
-        x, y, z, v = read_piece(Path(pvtu).parent / piece.get("Source"), field)
-        xs += x
-        ys += y
-        zs += z
-        vs += v
-    return xs, ys, zs, vs
+    points, arrays = vtu_reader.read(str(pvtu))
+    if field not in arrays:
+        sys.exit(f"no point field '{field}' in {pvtu}")
+    return (list(points[:, 0]), list(points[:, 1]), list(points[:, 2]),
+            list(arrays[field]))
 
 
 def sliced(xs, ys, zs, vs, spec):

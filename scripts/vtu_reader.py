@@ -1,6 +1,8 @@
 """Read the point data of hfpd's VTU output (deal.II's zlib-compressed,
 base64-encoded XML) without ParaView or VTK: the points and every
-point-data array of one .pvtu (all its pieces) or one .vtu file.
+point-data array of one .pvtu (all its pieces) or one .vtu file. Used by
+plot_vtu_field.py (one field in a plane) and plot_3d_scene.py (panels of
+a 3D scene).
 
 deal.II writes each binary DataArray as a base64 header of UInt32 words
 (the number of blocks, the block size, the last block's size, then each
