@@ -9,8 +9,9 @@ VTU output, on 1 and on 2 ranks (two pieces): the reader must find every
 PD node once (15,625), and the crack's centre opening from the PD nodes'
 displacement (the nodes nearest the centre either side of the crack's
 plane) must be the one the scene prints to its 5 printed digits (3e-5
-relative; the VTU's single precision is finer); the mesh's pressure must hold the crack pressure, 1 MPa,
-and no more. Then the picture script must write its figure.
+relative; the VTU's single precision is finer); the mesh's pressure must
+hold the crack pressure, 1 MPa, and no more. Then the picture script
+must write its figure.
 """
 import os
 import re
@@ -37,7 +38,12 @@ for ranks in (1, 2):
         sys.exit("the scene failed on %d ranks:\n%s" % (ranks, run.stderr))
     printed = float(re.search(r"centre opening ([0-9.e+-]+) m",
                               run.stdout).group(1))
-    points, arrays = vtu_reader.read(vtu_reader.last_output(out, "pd_nodes"))
+    record = vtu_reader.last_output(out, "pd_nodes")
+    with open(record) as f:
+        pieces = f.read().count("<Piece ")
+    if pieces != ranks:
+        failures.append("%d ranks: %d pieces in %s" % (ranks, pieces, record))
+    points, arrays = vtu_reader.read(record)
     n_unique = len({tuple(p) for p in points.round(9)})
     if len(points) != 15625 or n_unique != 15625:
         failures.append("%d ranks: %d PD nodes read, %d distinct (15625)"
