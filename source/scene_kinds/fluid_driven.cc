@@ -143,11 +143,9 @@ namespace hfpd
         if (dim == 3)
           columns.insert(columns.begin() + 3, "crack_radius");
         if (prm.solid.reuses_multigrid())
-          columns.insert(std::find(columns.begin(),
-                                   columns.end(),
-                                   "solid_cg_iterations") +
-                           1,
-                         "solid_multigrid_setups");
+          insert_column_after(columns,
+                              "solid_cg_iterations",
+                              std::string("solid_multigrid_setups"));
         for (const char *c : {"crack_opening_volume", "crack_volume_balance"})
           columns.emplace_back(c);
         return columns;
@@ -227,14 +225,11 @@ namespace hfpd
             columns.insert(columns.begin() + 3, {"crack_radius", state.radius});
           }
         if (prm.solid.reuses_multigrid())
-          columns.insert(std::find_if(columns.begin(),
-                                      columns.end(),
-                                      [](const auto &c) {
-                                        return c.first == "solid_cg_iterations";
-                                      }) +
-                           1,
-                         {"solid_multigrid_setups",
-                          double(report.solid.multigrid_setups)});
+          insert_column_after(
+            columns,
+            "solid_cg_iterations",
+            std::pair<std::string, double>{"solid_multigrid_setups",
+                                           report.solid.multigrid_setups});
         const double v = crack_volume(u);
         const double balance =
           injected_volume > 0 ? (injected_volume - v) / injected_volume : 0.;

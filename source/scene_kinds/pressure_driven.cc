@@ -76,7 +76,9 @@ namespace hfpd
                                             "fracture_zone_x_min",
                                             "fracture_zone_x_max"};
         if (prm.solid.reuses_multigrid())
-          columns.insert(columns.begin() + 4, "solid_multigrid_setups");
+          insert_column_after(columns,
+                              "solid_cg_iterations",
+                              std::string("solid_multigrid_setups"));
         return columns;
       }
 
@@ -150,9 +152,11 @@ namespace hfpd
           {"fracture_zone_x_min", extent.first},
           {"fracture_zone_x_max", extent.second}};
         if (prm.solid.reuses_multigrid())
-          columns.insert(columns.begin() + 4,
-                         {"solid_multigrid_setups",
-                          double(solid.multigrid_setups)});
+          insert_column_after(
+            columns,
+            "solid_cg_iterations",
+            std::pair<std::string, double>{"solid_multigrid_setups",
+                                           solid.multigrid_setups});
         return columns;
       }
 

@@ -16,8 +16,10 @@
 #include <hfpd/scene_fields.h>
 #include <hfpd/step_result.h>
 
+#include <algorithm>
 #include <optional>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 namespace hfpd
@@ -153,6 +155,28 @@ namespace hfpd
     check_scene(const Scene<dim> &) const
     {}
   };
+
+  /// Insert @p entry into a kind's statistics @p columns after the column
+  /// named @p after, for an optional column beside its kin; @p columns are
+  /// names (statistics_columns()) or (name, value) pairs (step_columns()),
+  /// so that both put it in the same place.
+  template <typename Entry>
+  void
+  insert_column_after(std::vector<Entry> &columns,
+                      const std::string  &after,
+                      Entry               entry)
+  {
+    const auto named = [&](const Entry &c) {
+      if constexpr (std::is_same_v<Entry, std::string>)
+        return c == after;
+      else
+        return c.first == after;
+    };
+    const auto at = std::find_if(columns.begin(), columns.end(), named);
+    AssertThrow(at != columns.end(),
+                dealii::ExcMessage("no statistics column '" + after + "'"));
+    columns.insert(at + 1, std::move(entry));
+  }
 } // namespace hfpd
 
 /// Registers the kind template @p Class (constructed from the Parameters;
