@@ -118,6 +118,15 @@ namespace hfpd
       {
         p.biot        = cut ? 1. : r.biot;
         p.crack_share = cut ? 1. : 0.;
+        // The cell whose volume takes up the crack's opening conducts along
+        // it too: without, a cut cell at the tip that the zones still call
+        // rock opens with no way for fluid to reach it, and its pressure
+        // falls to a suction of hundreds of MPa.
+        if (cut)
+          {
+            p.permeability = fracture_permeability(a, h);
+            p.storage      = fracture_storage(a, h);
+          }
       }
     p.porosity = chi_r * r.porosity + p.chi_f * 1.;
     return p;

@@ -76,7 +76,9 @@ namespace hfpd
       "other cell, whatever its zone: one layer of cells whose faces are the "
       "crack's, which the zones do not give in 3D (a planar crack's fracture "
       "zone stops short of its edge, and its transition cells count the "
-      "rock's compression beside it). Each way the fluid pushes the crack "
+      "rock's compression beside it). A cut cell conducts and stores as the "
+      "fracture zone does (the permeability law at its aperture), so that "
+      "the fluid reaches the volume it counts. Each way the fluid pushes the crack "
       "faces with its full pressure (the PD pore force on broken bonds).",
       SelectionNames<CrackVolumeCoupling>{
         {CrackVolumeCoupling::opening, "opening"},

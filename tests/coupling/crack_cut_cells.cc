@@ -61,7 +61,8 @@ main(int argc, char **argv)
 
   hfpd::DamagePermeabilityCoupling<3> coupling(setup.prm);
   coupling.update(setup.dofs, &node_damage, nullptr, &node_masks);
-  double n_cut = 0, outside_layer = 0, wrong_alpha = 0, transition = 0;
+  double n_cut = 0, outside_layer = 0, wrong_alpha = 0, transition = 0,
+         wrong_flow = 0;
   for (const auto &cell : setup.dofs.active_cell_iterators())
     if (cell->is_locally_owned())
       {
@@ -71,11 +72,19 @@ main(int argc, char **argv)
         outside_layer += cut && std::abs(cell->center()[2] - 0.21) > 1e-9;
         wrong_alpha += e.biot != (cut ? 1. : 0.6);
         transition += !cut && e.zone != hfpd::Zone::reservoir;
+        // A cut cell conducts and stores as a crack of its aperture, so
+        // that the fluid can reach the volume its alpha = 1 counts.
+        const double h = cell->minimum_vertex_distance();
+        wrong_flow +=
+          cut && (e.permeability !=
+                    coupling.fracture_permeability(e.aperture, h) ||
+                  e.storage != coupling.fracture_storage(e.aperture, h));
       }
   n_cut             = Utilities::MPI::sum(n_cut, MPI_COMM_WORLD);
   outside_layer     = Utilities::MPI::sum(outside_layer, MPI_COMM_WORLD);
   wrong_alpha       = Utilities::MPI::sum(wrong_alpha, MPI_COMM_WORLD);
   transition        = Utilities::MPI::sum(transition, MPI_COMM_WORLD);
+  wrong_flow        = Utilities::MPI::sum(wrong_flow, MPI_COMM_WORLD);
   const double area = n_cut * 0.02 * 0.02, disc = numbers::PI * 0.15 * 0.15;
   log << "disc of radius 0.15 at z = 0.21: " << n_cut << " cut cells, "
       << outside_layer << " outside the layer 0.2 < z < 0.22" << std::endl
@@ -84,6 +93,8 @@ main(int argc, char **argv)
       << "  cells whose alpha is not 1 (cut) or alpha_r = 0.6: " << wrong_alpha
       << std::endl
       << "  damaged cells (transition or fracture zone) not cut, at alpha_r: "
-      << transition << std::endl;
+      << transition << std::endl
+      << "  cut cells without the crack's permeability and storage: "
+      << wrong_flow << std::endl;
   return 0;
 }
