@@ -6,9 +6,11 @@
 # and 0.0125 m, and the cylinder of prm/cylinder_lame.prm (the wellbore in
 # a 3D slab, b = 0.5 m) at dx = 0.02 and 0.01 m, each with the wall-load
 # correction ('Geometry/Hole load correction', the default) and without it;
-# m = 3, 2 ranks. Writes
-# doc/wellbore_table.md and doc/figures/wellbore_lame.png from the runs'
-# logs and verification.csv files.
+# m = 3, 2 ranks; and the sealed spherical cavity filled by injection of
+# prm/sphere_injection.prm at dx = 0.025 and 0.0125 m. Writes
+# doc/wellbore_table.md, doc/cavity_injection_table.md and
+# doc/figures/wellbore_lame.png from the runs' logs and verification.csv
+# files.
 # Usage (after scripts/hfpd.sh builds hfpd):
 #   bash scripts/verify_wellbore.sh            (all runs; about 5 min, 9 GB)
 #   bash scripts/verify_wellbore.sh --table    (the table from earlier runs)
@@ -53,7 +55,37 @@ if [ "${1:-}" != --table ]; then
       grep -E "wall \(mean" "$results/$name.log"
     done
   done
+  for dx in 0.025 0.0125; do
+    name=sphere_injection_$dx
+    echo "== $name"
+    /usr/bin/time -f "%e" -o "$results/$name.time" \
+      mpirun -np 2 "$hfpd" prm/sphere_injection.prm \
+      --set "Scene/Output directory = $results/$name" \
+      --set "Geometry/Grid spacing dx = $dx" \
+      --set "Output/Write VTU = false" > "$results/$name.log" < /dev/null
+    grep -E "Q0 t/\(C \+ V/K_w\) [0-9]" "$results/$name.log"
+  done
 fi
+/usr/bin/python3 - "$results" <<'PY'
+import os, re, sys
+results = sys.argv[1]
+with open("doc/cavity_injection_table.md", "w") as f:
+    f.write("<!-- made by scripts/verify_wellbore.sh -->\n")
+    f.write("| dx [m] | a/dx | PD nodes | t [s] | p_inj [MPa] | Q0 t/(C + V/K_w) [MPa] | error | wall u_r vs Lame at p_inj | wall time, 2 ranks [s] |\n")
+    f.write("|---|---|---|---|---|---|---|---|---|\n")
+    for dx in ("0.025", "0.0125"):
+        log = os.path.join(results, f"sphere_injection_{dx}.log")
+        if not os.path.exists(log):
+            continue
+        text = open(log).read()
+        nodes = re.search(r"(\d+) PD nodes", text).group(1)
+        t = open(os.path.join(results, f"sphere_injection_{dx}.time")).read().split()[-1]
+        pressures = re.findall(r"t = ([0-9.]+) s: p_inj ([0-9.]+) MPa, Q0 t/\(C \+ V/K_w\) ([0-9.]+) MPa, ([+-][0-9.]+) %", text)
+        walls = re.findall(r"wall \(mean r = [0-9.]+ m\) u_r \S+ m, Lame \S+ m, ([+-][0-9.]+) %", text)
+        for (time, p, ref, err), wall in zip(pressures, walls):
+            f.write(f"| {dx} | {0.1 / float(dx):g} | {int(nodes):,} | {float(time):g} | {p} | {ref} | {err} % | {wall} % | {float(t):.1f} |\n")
+print(open("doc/cavity_injection_table.md").read())
+PY
 /usr/bin/python3 - "$results" "$runs" <<'PY'
 import csv, os, re, sys
 import matplotlib

@@ -202,6 +202,7 @@ namespace hfpd
                 std::max(hole_permeability, reservoir_properties.permeability);
               p.storage = in_hole * fluid_storage +
                           (1 - in_hole) * reservoir_properties.storage;
+              p.hole_share = in_hole;
             }
           ElementProperties &old = cells[cell->active_cell_index()];
           changed = changed || old.permeability != p.permeability ||

@@ -38,25 +38,34 @@ namespace hfpd
     };
     // Every rank gets every fracture cell: the zone is a thin set (a few
     // hundred cells on the paper's 40,000), so this is cheap and keeps the
-    // search serial and rank-independent.
-    std::vector<int> local;
-    for (const auto &cell : tria.active_cell_iterators())
-      if (cell->is_locally_owned() &&
-          counts(coupling[cell->active_cell_index()]))
-        {
-          const Index i = index_of(cell->center());
-          local.insert(local.end(), i.begin(), i.end());
-        }
-    std::set<Index> fracture;
-    for (const auto &part :
-         Utilities::MPI::all_gather(tria.get_communicator(), local))
-      for (std::size_t k = 0; k + dim <= part.size(); k += dim)
-        {
-          Index i;
-          for (unsigned int d = 0; d < dim; ++d)
-            i[d] = part[k + d];
-          fracture.insert(i);
-        }
+    // search serial and rank-independent. A hole's cells join the cracks
+    // that start at its wall (and the injection point inside it to them)
+    // but are not counted: their fluid is the hole's.
+    const auto gather = [&](const bool in_hole) {
+      std::vector<int> local;
+      for (const auto &cell : tria.active_cell_iterators())
+        if (cell->is_locally_owned())
+          {
+            const auto &e = coupling[cell->active_cell_index()];
+            if (in_hole ? e.hole_share > 0 : counts(e) && e.hole_share == 0)
+              {
+                const Index i = index_of(cell->center());
+                local.insert(local.end(), i.begin(), i.end());
+              }
+          }
+      std::set<Index> set;
+      for (const auto &part :
+           Utilities::MPI::all_gather(tria.get_communicator(), local))
+        for (std::size_t k = 0; k + dim <= part.size(); k += dim)
+          {
+            Index i;
+            for (unsigned int d = 0; d < dim; ++d)
+              i[d] = part[k + d];
+            set.insert(i);
+          }
+      return set;
+    };
+    const std::set<Index> fracture = gather(false), hole = gather(true);
 
     FractureZoneCluster cluster;
     cluster.lower = seed;
@@ -64,7 +73,7 @@ namespace hfpd
     // The start: the seed's cell, or the nearest fracture cell within 2 dx.
     const Index start = index_of(seed);
     Index       first = start;
-    bool        found = fracture.count(start) > 0;
+    bool        found = fracture.count(start) > 0 || hole.count(start) > 0;
     double      best  = 1e300;
     if (!found)
       for (const Index &i : fracture)
@@ -96,16 +105,19 @@ namespace hfpd
       {
         const Index i = front.back();
         front.pop_back();
-        Point<dim> centre;
-        for (unsigned int d = 0; d < dim; ++d)
-          centre[d] = lower_left[d] + (i[d] + 0.5) * dx;
-        cluster.centres.push_back(centre);
-        for (unsigned int d = 0; d < dim; ++d)
+        if (fracture.count(i))
           {
-            cluster.lower[d] =
-              std::min(cluster.lower[d], lower_left[d] + i[d] * dx);
-            cluster.upper[d] =
-              std::max(cluster.upper[d], lower_left[d] + (i[d] + 1) * dx);
+            Point<dim> centre;
+            for (unsigned int d = 0; d < dim; ++d)
+              centre[d] = lower_left[d] + (i[d] + 0.5) * dx;
+            cluster.centres.push_back(centre);
+            for (unsigned int d = 0; d < dim; ++d)
+              {
+                cluster.lower[d] =
+                  std::min(cluster.lower[d], lower_left[d] + i[d] * dx);
+                cluster.upper[d] =
+                  std::max(cluster.upper[d], lower_left[d] + (i[d] + 1) * dx);
+              }
           }
         // The 3^dim - 1 neighbours through faces, edges and corners.
         const int n_offsets = (dim == 2 ? 9 : 27);
@@ -118,11 +130,17 @@ namespace hfpd
                 j[d] += rem % 3 - 1;
                 rem /= 3;
               }
-            if (j != i && fracture.count(j) && visited.insert(j).second)
+            if (j != i && (fracture.count(j) || hole.count(j)) &&
+                visited.insert(j).second)
               front.push_back(j);
           }
       }
-    cluster.n_cells = visited.size();
+    cluster.n_cells = cluster.centres.size();
+    if (cluster.n_cells == 0) // the hole alone: no crack
+      {
+        cluster.lower = seed;
+        cluster.upper = seed;
+      }
     cluster.length  = cluster.n_cells * dx;
     return cluster;
   }
@@ -137,7 +155,8 @@ namespace hfpd
     double lo = 1e300, hi = -1e300;
     for (const auto &cell : tria.active_cell_iterators())
       if (cell->is_locally_owned() &&
-          coupling[cell->active_cell_index()].zone == Zone::fracture)
+          coupling[cell->active_cell_index()].zone == Zone::fracture &&
+          coupling[cell->active_cell_index()].hole_share == 0)
         {
           lo = std::min(lo, cell->center()[0]);
           hi = std::max(hi, cell->center()[0]);

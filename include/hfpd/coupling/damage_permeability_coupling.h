@@ -46,6 +46,9 @@ namespace hfpd
     /// than the rock's strain: chi_f, or with 'Crack volume coupling = cut
     /// cells' 1 in a cut cell (crack_cut_cells.h) and 0 elsewhere.
     double crack_share = 0;
+    /// The cell's share in the holes ('Geometry/Holes'): a hole's fluid,
+    /// not a crack's, so the crack's measures skip such cells.
+    double hole_share = 0;
   };
 
   /// Properties of one zone, the end points of the interpolation.

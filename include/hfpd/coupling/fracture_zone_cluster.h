@@ -57,6 +57,8 @@ namespace hfpd
     /// fracture cell within 2 dx). Empty (n_cells = 0, box at the seed) if
     /// there is none. A uniform grid of spacing @p dx from @p lower_left.
     /// @p cells says which cells count (the fracture zone's, by default).
+    /// A hole's cells connect the cluster (a crack from a wellbore's wall,
+    /// the injection point inside the hole) but are not counted.
     static FractureZoneCluster
     around(const Point<dim>                                &seed,
            const parallel::distributed::Triangulation<dim> &tria,
@@ -65,7 +67,8 @@ namespace hfpd
            const double                                     dx,
            const Cells cells = Cells::fracture);
 
-    /// The x extent [min, max] of all fracture-zone cells over all ranks,
+    /// The x extent [min, max] of all fracture-zone cells (not a hole's)
+    /// over all ranks,
     /// to the outer faces of the outermost cells; (0, 0) if there is none.
     static std::pair<double, double>
     x_extent(const parallel::distributed::Triangulation<dim> &tria,
