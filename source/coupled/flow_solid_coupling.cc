@@ -126,14 +126,29 @@ namespace hfpd
         return report;
       }
     const MPI_Comm comm = solid.peridynamic_solid().communicator();
-    if (!biot_assembled || properties_changed)
+    if (!biot_assembled)
       {
         const auto scope = section(solid.timer(), "coupling: Biot matrix");
         biot.assemble(coupling);
         biot_assembled = true;
         du.reinit(biot.displacement_dofs(), comm);
         volume.reinit(flow.dof_handler().locally_owned_dofs(), comm);
+        content_jump.reinit(volume);
       }
+    else if (properties_changed)
+      {
+        const auto scope = section(solid.timer(), "coupling: Biot matrix");
+        if (coupling.counts_cut_cells())
+          {
+            solid.displacement_change(
+              std::vector<double>(solid.displacement().size(), 0.), du);
+            biot.reassemble(coupling, du, content_jump);
+          }
+        else
+          biot.assemble(coupling);
+      }
+    else
+      content_jump = 0;
     Report               report;
     const CouplingScheme scheme = prm.fluid_driven.coupling_scheme;
     if (scheme == CouplingScheme::staggered ||
@@ -145,6 +160,7 @@ namespace hfpd
         // left-hand side.
         solid.displacement_change(u_previous, du);
         biot.volume_change(du, volume);
+        volume += content_jump;
         if (scheme == CouplingScheme::staggered)
           report.flow =
             flow.advance(time, dt, coupling, properties_changed, &volume);
@@ -197,6 +213,7 @@ namespace hfpd
             section(solid.timer(), "coupling: skeleton volume");
           solid.displacement_change(u_n, du);
           biot.volume_change(du, volume);
+          volume += content_jump;
         }
         flow_iterations += fixed_stress.solve_iterate(p_k, volume);
         // The pressure change of this iteration against that of the step.
@@ -307,6 +324,7 @@ namespace hfpd
     // skeleton's change of the whole step Q^T (u^{n+1} - u^n), once.
     solid.displacement_change(u_n, du);
     biot.volume_change(du, volume);
+    volume += content_jump;
     report.flow = fixed_stress.complete(time, dt, coupling, volume);
     report.flow.linear_iterations = flow_iterations;
     return report;

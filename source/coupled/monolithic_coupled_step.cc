@@ -278,8 +278,21 @@ namespace hfpd
         if (!biot_assembled)
           assemble_dilatation_coupling();
       }
-    else if (!biot_assembled || properties_changed)
+    else if (!biot_assembled)
       biot.assemble(coupling);
+    else if (properties_changed && coupling.counts_cut_cells())
+      {
+        const auto comm = solid.peridynamic_solid().communicator();
+        content_jump.reinit(flow.dof_handler().locally_owned_dofs(), comm);
+        TrilinosWrappers::MPI::Vector u(biot.displacement_dofs(), comm);
+        solid.displacement_change(
+          std::vector<double>(solid.displacement().size(), 0.), u);
+        biot.reassemble(coupling, u, content_jump);
+      }
+    else if (properties_changed)
+      biot.assemble(coupling);
+    if (!properties_changed && content_jump.size() > 0)
+      content_jump = 0;
     biot_assembled = true;
     // A new step length changes the fluid block S + theta dt H only: the
     // old factors are tried as a chord iteration too, and undone where
@@ -486,6 +499,8 @@ namespace hfpd
           }
         solid.displacement_change(u_old, du);
         biot.volume_change(du, volume);
+        if (content_jump.size() > 0)
+          volume += content_jump;
         flow_step.matrix().vmult(r_p, p);
         for (const auto g : nodes)
           if (constraints.is_constrained(g))

@@ -148,6 +148,21 @@ namespace hfpd
 
   template <int dim>
   void
+  BiotCouplingMatrix<dim>::reassemble(
+    const DamagePermeabilityCoupling<dim> &coupling,
+    const TrilinosWrappers::MPI::Vector   &u,
+    TrilinosWrappers::MPI::Vector         &content_jump)
+  {
+    Assert(has_pattern, ExcMessage("reassemble() follows an assemble()"));
+    TrilinosWrappers::MPI::Vector before(content_jump);
+    volume_change(u, before);
+    assemble(coupling);
+    volume_change(u, content_jump);
+    content_jump -= before;
+  }
+
+  template <int dim>
+  void
   BiotCouplingMatrix<dim>::volume_change(
     const TrilinosWrappers::MPI::Vector &du,
     TrilinosWrappers::MPI::Vector       &change) const

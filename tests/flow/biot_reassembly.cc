@@ -8,6 +8,9 @@
 // rows sum to eps * dim * (area of the cells with alpha != 0) * alpha,
 // with the paper's zero coefficient in the fracture zone ('Crack volume
 // coupling = none (paper)'; with 'opening' it is 1 there, a change too).
+// Last, reassemble() back to all reservoir at u = du: its content jump
+// (Q_new - Q_old)^T u sums to 2 eps alpha times the area whose alpha
+// changed, the corner's 0.16 - 0.156833 m^2.
 #include <deal.II/dofs/dof_tools.h>
 #include <deal.II/fe/mapping_q1.h>
 
@@ -78,4 +81,14 @@ main(int argc, char **argv)
 
   biot.assemble(setup.coupling);
   report("the same properties again");
+
+  owned_damage = 0;
+  damage       = owned_damage;
+  setup.coupling.update(dofs, &damage);
+  TrilinosWrappers::MPI::Vector jump(change);
+  biot.reassemble(setup.coupling, du, jump);
+  report("reassembled, all reservoir again");
+  log << "  content jump: sum((Q_new - Q_old)^T u)/(2 eps alpha) = "
+      << jump.mean_value() * jump.size() / (2 * eps * 0.8) << " m^2"
+      << std::endl;
 }

@@ -207,6 +207,10 @@ namespace hfpd
     /// both halves of the system have entries of order one.
     double solid_row_scale = 1;
     bool   biot_assembled  = false;
+    /// The fluid content this step's new Biot coefficients add at u^n
+    /// (BiotCouplingMatrix::reassemble; 'Crack volume coupling = cut
+    /// cells'): a constant of the step's fluid row. Empty until then.
+    TrilinosWrappers::MPI::Vector content_jump;
     /// No factors (or for another dt): factorise before the next solve.
     bool jacobian_current = false;
     /// The factors are of an older system (permeability or bonds changed):

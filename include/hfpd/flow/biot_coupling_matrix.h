@@ -53,6 +53,19 @@ namespace hfpd
     void
     assemble(const DamagePermeabilityCoupling<dim> &coupling);
 
+    /// assemble() anew, and in @p content_jump the fluid content that the
+    /// new Biot coefficients add at the skeleton's present displacement
+    /// @p u (the whole displacement, laid out as du): (Q_new - Q_old)^T u.
+    /// The fluid content is alpha times the whole volume change, so a cell
+    /// whose alpha rises to 1 as a crack cuts it takes up the opening it
+    /// had before (the elastic opening ahead of the tip) as well as the
+    /// opening to come; the incremental alpha_new Q^T du alone lost that,
+    /// 0.3 of the injected volume on prm/penny_injection.prm.
+    void
+    reassemble(const DamagePermeabilityCoupling<dim> &coupling,
+               const TrilinosWrappers::MPI::Vector   &u,
+               TrilinosWrappers::MPI::Vector         &content_jump);
+
     /// One owned node's rows for assemble_from_rows().
     struct NodeRows
     {
