@@ -14,6 +14,7 @@
 # Usage (after scripts/hfpd.sh builds hfpd):
 #   bash scripts/verify_wellbore.sh            (all runs; about 5 min, 9 GB)
 #   bash scripts/verify_wellbore.sh --table    (the table from earlier runs)
+#   bash scripts/verify_wellbore.sh --injection (the cavity runs alone)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
@@ -22,7 +23,7 @@ hfpd=${HFPD:-./build/hfpd}
 mkdir -p "$results"
 runs="disc:0.02 disc:0.01 disc:0.005 disc:0.0025 ball:0.025 ball:0.0125
 cylinder:0.02 cylinder:0.01"
-if [ "${1:-}" != --table ]; then
+if [ "${1:-}" = "" ]; then
   for run in $runs; do
     shape=${run%%:*} dx=${run#*:}
     extra=()
@@ -55,6 +56,8 @@ if [ "${1:-}" != --table ]; then
       grep -E "wall \(mean" "$results/$name.log"
     done
   done
+fi
+if [ "${1:-}" != --table ]; then
   for dx in 0.025 0.0125; do
     name=sphere_injection_$dx
     echo "== $name"
@@ -86,6 +89,7 @@ with open("doc/cavity_injection_table.md", "w") as f:
             f.write(f"| {dx} | {0.1 / float(dx):g} | {int(nodes):,} | {float(time):g} | {p} | {ref} | {err} % | {wall} % | {float(t):.1f} |\n")
 print(open("doc/cavity_injection_table.md").read())
 PY
+[ "${1:-}" = --injection ] && exit 0
 /usr/bin/python3 - "$results" "$runs" <<'PY'
 import csv, os, re, sys
 import matplotlib
