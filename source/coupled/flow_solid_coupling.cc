@@ -126,7 +126,7 @@ namespace hfpd
         return report;
       }
     const MPI_Comm comm = solid.peridynamic_solid().communicator();
-    if (!biot_assembled)
+    if (!biot_assembled || properties_changed)
       {
         const auto scope = section(solid.timer(), "coupling: Biot matrix");
         biot.assemble(coupling);
@@ -135,20 +135,18 @@ namespace hfpd
         volume.reinit(flow.dof_handler().locally_owned_dofs(), comm);
         content_jump.reinit(volume);
       }
-    else if (properties_changed)
+    // The skeleton's whole fluid content (BiotCouplingMatrix::
+    // account_content): u^n's content under this step's coefficients less
+    // the content accounted at the end of the last step.
+    const bool                whole_content = coupling.counts_cut_cells();
+    const std::vector<double> no_displacement(solid.displacement().size(), 0.);
+    TrilinosWrappers::MPI::Vector u_whole;
+    if (whole_content)
       {
-        const auto scope = section(solid.timer(), "coupling: Biot matrix");
-        if (coupling.counts_cut_cells())
-          {
-            solid.displacement_change(
-              std::vector<double>(solid.displacement().size(), 0.), du);
-            biot.reassemble(coupling, du, content_jump);
-          }
-        else
-          biot.assemble(coupling);
+        u_whole.reinit(du);
+        solid.displacement_change(no_displacement, u_whole);
+        biot.content_jump(u_whole, content_jump);
       }
-    else
-      content_jump = 0;
     Report               report;
     const CouplingScheme scheme = prm.fluid_driven.coupling_scheme;
     if (scheme == CouplingScheme::staggered ||
@@ -160,7 +158,14 @@ namespace hfpd
         // left-hand side.
         solid.displacement_change(u_previous, du);
         biot.volume_change(du, volume);
-        volume += content_jump;
+        if (whole_content)
+          {
+            // The flow lags the solid by a step: it takes up u^n's content
+            // now, Q^T u^n - m (Q^T (u^n - u^{n-1}) while Q stays).
+            if (biot.accounted_content().size() > 0)
+              volume = content_jump;
+            biot.account_content(u_whole);
+          }
         if (scheme == CouplingScheme::staggered)
           report.flow =
             flow.advance(time, dt, coupling, properties_changed, &volume);
@@ -327,6 +332,11 @@ namespace hfpd
     volume += content_jump;
     report.flow = fixed_stress.complete(time, dt, coupling, volume);
     report.flow.linear_iterations = flow_iterations;
+    if (whole_content)
+      {
+        solid.displacement_change(no_displacement, u_whole);
+        biot.account_content(u_whole);
+      }
     return report;
   }
 
@@ -378,6 +388,19 @@ namespace hfpd
         checkpoint.node_field("coupling/previous pressure", p_previous);
       }
     checkpoint.value("coupling/broke last step", broke_last_step);
+    // The whole fluid content the flow accounted ('cut cells'), so that a
+    // resumed step takes up the same content jump.
+    auto &content =
+      (monolithic ? monolithic->biot_matrix() : biot).accounted_content();
+    bool has_content = content.size() > 0;
+    checkpoint.value("coupling/has skeleton content", has_content);
+    if (has_content)
+      {
+        if (!checkpoint.saving())
+          content.reinit(flow.dof_handler().locally_owned_dofs(),
+                         flow.dof_handler().get_communicator());
+        checkpoint.node_field("coupling/skeleton content", content);
+      }
     if (!checkpoint.saving())
       solid.set_owned(u_previous);
   }

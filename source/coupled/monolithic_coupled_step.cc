@@ -278,22 +278,23 @@ namespace hfpd
         if (!biot_assembled)
           assemble_dilatation_coupling();
       }
-    else if (!biot_assembled)
+    else if (!biot_assembled || properties_changed)
       biot.assemble(coupling);
-    else if (properties_changed && coupling.counts_cut_cells())
+    biot_assembled = true;
+    // The skeleton's whole fluid content (BiotCouplingMatrix::
+    // account_content): u^n's under this step's coefficients less the
+    // content accounted at the end of the last step.
+    const bool                whole_content = coupling.counts_cut_cells();
+    const std::vector<double> no_displacement(solid.displacement().size(), 0.);
+    TrilinosWrappers::MPI::Vector u_whole;
+    if (whole_content)
       {
         const auto comm = solid.peridynamic_solid().communicator();
         content_jump.reinit(flow.dof_handler().locally_owned_dofs(), comm);
-        TrilinosWrappers::MPI::Vector u(biot.displacement_dofs(), comm);
-        solid.displacement_change(
-          std::vector<double>(solid.displacement().size(), 0.), u);
-        biot.reassemble(coupling, u, content_jump);
+        u_whole.reinit(biot.displacement_dofs(), comm);
+        solid.displacement_change(no_displacement, u_whole);
+        biot.content_jump(u_whole, content_jump);
       }
-    else if (properties_changed)
-      biot.assemble(coupling);
-    if (!properties_changed && content_jump.size() > 0)
-      content_jump = 0;
-    biot_assembled = true;
     // A new step length changes the fluid block S + theta dt H only: the
     // old factors are tried as a chord iteration too, and undone where
     // they do not contract (a step twice as long, typically). A step
@@ -323,6 +324,11 @@ namespace hfpd
       solid.measure_plate_reaction(pore_force_at_nodes(p));
     report.flow = flow_step.complete(p, time, dt, coupling, volume);
     report.flow.linear_iterations = report.iterations;
+    if (whole_content)
+      {
+        solid.displacement_change(no_displacement, u_whole);
+        biot.account_content(u_whole);
+      }
     return report;
   }
 

@@ -141,7 +141,7 @@ namespace hfpd
         cluster.lower = seed;
         cluster.upper = seed;
       }
-    cluster.length  = cluster.n_cells * dx;
+    cluster.length = cluster.n_cells * dx;
     return cluster;
   }
 

@@ -148,17 +148,26 @@ namespace hfpd
 
   template <int dim>
   void
-  BiotCouplingMatrix<dim>::reassemble(
-    const DamagePermeabilityCoupling<dim> &coupling,
-    const TrilinosWrappers::MPI::Vector   &u,
-    TrilinosWrappers::MPI::Vector         &content_jump)
+  BiotCouplingMatrix<dim>::account_content(
+    const TrilinosWrappers::MPI::Vector &u)
   {
-    Assert(has_pattern, ExcMessage("reassemble() follows an assemble()"));
-    TrilinosWrappers::MPI::Vector before(content_jump);
-    volume_change(u, before);
-    assemble(coupling);
-    volume_change(u, content_jump);
-    content_jump -= before;
+    content.reinit(dofs.locally_owned_dofs(), dofs.get_communicator());
+    volume_change(u, content);
+  }
+
+  template <int dim>
+  void
+  BiotCouplingMatrix<dim>::content_jump(
+    const TrilinosWrappers::MPI::Vector &u,
+    TrilinosWrappers::MPI::Vector       &jump) const
+  {
+    if (content.size() == 0)
+      {
+        jump = 0;
+        return;
+      }
+    volume_change(u, jump);
+    jump -= content;
   }
 
   template <int dim>

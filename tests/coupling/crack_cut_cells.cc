@@ -76,9 +76,9 @@ main(int argc, char **argv)
         // that the fluid can reach the volume its alpha = 1 counts.
         const double h = cell->minimum_vertex_distance();
         wrong_flow +=
-          cut && (e.permeability !=
-                    coupling.fracture_permeability(e.aperture, h) ||
-                  e.storage != coupling.fracture_storage(e.aperture, h));
+          cut &&
+          (e.permeability != coupling.fracture_permeability(e.aperture, h) ||
+           e.storage != coupling.fracture_storage(e.aperture, h));
       }
   n_cut             = Utilities::MPI::sum(n_cut, MPI_COMM_WORLD);
   outside_layer     = Utilities::MPI::sum(outside_layer, MPI_COMM_WORLD);

@@ -8,9 +8,10 @@
 // rows sum to eps * dim * (area of the cells with alpha != 0) * alpha,
 // with the paper's zero coefficient in the fracture zone ('Crack volume
 // coupling = none (paper)'; with 'opening' it is 1 there, a change too).
-// Last, reassemble() back to all reservoir at u = du: its content jump
-// (Q_new - Q_old)^T u sums to 2 eps alpha times the area whose alpha
-// changed, the corner's 0.16 - 0.156833 m^2.
+// Last, the content accounted at u = du with the corner's coefficients,
+// then all reservoir again: the content jump Q_new^T u - m sums to
+// 2 eps alpha times the area whose alpha changed, the corner's 0.16 -
+// 0.156833 m^2.
 #include <deal.II/dofs/dof_tools.h>
 #include <deal.II/fe/mapping_q1.h>
 
@@ -82,13 +83,18 @@ main(int argc, char **argv)
   biot.assemble(setup.coupling);
   report("the same properties again");
 
+  TrilinosWrappers::MPI::Vector jump(change);
+  biot.content_jump(du, jump);
+  log << "before any account_content(): |jump| = " << jump.l2_norm()
+      << std::endl;
+  biot.account_content(du);
   owned_damage = 0;
   damage       = owned_damage;
   setup.coupling.update(dofs, &damage);
-  TrilinosWrappers::MPI::Vector jump(change);
-  biot.reassemble(setup.coupling, du, jump);
+  biot.assemble(setup.coupling);
+  biot.content_jump(du, jump);
   report("reassembled, all reservoir again");
-  log << "  content jump: sum((Q_new - Q_old)^T u)/(2 eps alpha) = "
+  log << "  content jump: sum(Q_new^T u - m)/(2 eps alpha) = "
       << jump.mean_value() * jump.size() / (2 * eps * 0.8) << " m^2"
       << std::endl;
 }

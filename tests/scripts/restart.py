@@ -158,6 +158,8 @@ cases = [("fluid_driven_small", "fluid driven, fixed stress", "5 steps", 17),
          ("single_crack_diffusion_small", "flow only, crack",
           "25 steps", 60),
          ("flow_3d_small", "flow only, 3D, crack", "10 steps", 25),
+         ("penny_injection_small_cut",
+          "fluid driven, 3D, cut cells' whole content", "1 steps", 2),
          ("adaptive_initiation_small",
           "pressure driven, adaptive steps, rejections", "3 steps", 7)]
 

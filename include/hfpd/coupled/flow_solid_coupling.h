@@ -127,10 +127,11 @@ namespace hfpd
     std::vector<double>           u_previous; // u^{n-1}, dim per local node
     TrilinosWrappers::MPI::Vector p_previous; // p^{n-1} (ghosted)
     TrilinosWrappers::MPI::Vector du, volume;
-    /// The fluid content this step's new Biot coefficients add to the
-    /// skeleton's displacement at its start (BiotCouplingMatrix::
-    /// reassemble; 'Crack volume coupling = cut cells'), part of every
-    /// volume change of the step; zero when they did not change.
+    /// The fluid content this step's Biot coefficients add at the
+    /// skeleton's displacement at its start beyond the content accounted
+    /// (BiotCouplingMatrix::content_jump; 'Crack volume coupling = cut
+    /// cells'), part of every volume change of the step; zero when they
+    /// did not change.
     TrilinosWrappers::MPI::Vector content_jump;
     bool broke_last_step = false; // no extrapolation across a jump
   };

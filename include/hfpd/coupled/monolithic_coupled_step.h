@@ -108,6 +108,13 @@ namespace hfpd
             const bool                             properties_changed,
             const unsigned int                     step);
 
+    /// Its Q (for the checkpoint of its accounted content).
+    BiotCouplingMatrix<dim> &
+    biot_matrix()
+    {
+      return biot;
+    }
+
     /// The size of the u-p system, whether it is factorised as LDL^T
     /// (a conjugate pore force on an all-PD solid; the splice of a hybrid
     /// one is not symmetric) or LU, and the factors' entries.
@@ -207,9 +214,10 @@ namespace hfpd
     /// both halves of the system have entries of order one.
     double solid_row_scale = 1;
     bool   biot_assembled  = false;
-    /// The fluid content this step's new Biot coefficients add at u^n
-    /// (BiotCouplingMatrix::reassemble; 'Crack volume coupling = cut
-    /// cells'): a constant of the step's fluid row. Empty until then.
+    /// The fluid content this step's Biot coefficients add at u^n beyond
+    /// the content accounted (BiotCouplingMatrix::content_jump; 'Crack
+    /// volume coupling = cut cells'): a constant of the step's fluid row.
+    /// Empty in the other choices.
     TrilinosWrappers::MPI::Vector content_jump;
     /// No factors (or for another dt): factorise before the next solve.
     bool jacobian_current = false;

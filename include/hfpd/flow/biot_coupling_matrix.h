@@ -53,18 +53,35 @@ namespace hfpd
     void
     assemble(const DamagePermeabilityCoupling<dim> &coupling);
 
-    /// assemble() anew, and in @p content_jump the fluid content that the
-    /// new Biot coefficients add at the skeleton's present displacement
-    /// @p u (the whole displacement, laid out as du): (Q_new - Q_old)^T u.
-    /// The fluid content is alpha times the whole volume change, so a cell
-    /// whose alpha rises to 1 as a crack cuts it takes up the opening it
-    /// had before (the elastic opening ahead of the tip) as well as the
+    /// The skeleton's whole fluid content ('Crack volume coupling = cut
+    /// cells'): alpha times the whole volume change, m = Q^T u, so that a
+    /// cell whose alpha rises to 1 as a crack cuts it takes up the opening
+    /// it had before (the elastic opening ahead of the tip) as well as the
     /// opening to come; the incremental alpha_new Q^T du alone lost that,
-    /// 0.3 of the injected volume on prm/penny_injection.prm.
+    /// 0.3 of the injected volume on prm/penny_injection.prm. A step's
+    /// volume change is then Q^T du + content_jump(u^n), with
+    /// account_content(u^{n+1}) at its end.
+    ///
+    /// Remember m = Q^T @p u (the whole displacement, laid out as du) as
+    /// the content the flow has accounted.
     void
-    reassemble(const DamagePermeabilityCoupling<dim> &coupling,
-               const TrilinosWrappers::MPI::Vector   &u,
-               TrilinosWrappers::MPI::Vector         &content_jump);
+    account_content(const TrilinosWrappers::MPI::Vector &u);
+
+    /// @p jump = Q^T @p u - the accounted content: what the Biot
+    /// coefficients changed since account_content() add at @p u. Zero
+    /// before the first account_content() (a first step, or a new mesh).
+    void
+    content_jump(const TrilinosWrappers::MPI::Vector &u,
+                 TrilinosWrappers::MPI::Vector       &jump) const;
+
+    /// The accounted content, for checkpoints: per owned pressure DoF,
+    /// empty before the first account_content(); reinit it to the owned
+    /// pressure DoFs before loading into it.
+    TrilinosWrappers::MPI::Vector &
+    accounted_content()
+    {
+      return content;
+    }
 
     /// One owned node's rows for assemble_from_rows().
     struct NodeRows
@@ -129,6 +146,8 @@ namespace hfpd
     // every cell at every step was 16 % of Ex. 5's run time).
     std::vector<double>             assembled_alpha;
     std::vector<FullMatrix<double>> unit_matrices;
+    /// account_content()'s m.
+    TrilinosWrappers::MPI::Vector content;
   };
 } // namespace hfpd
 
