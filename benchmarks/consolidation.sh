@@ -9,9 +9,10 @@
 #     PETSc, and MPI's start-up),
 #   - the sections of the u-p solve (TimerOutput).
 # Writes a Markdown table to stdout (and to doc/benchmarks_consolidation.md
-# with --write).
+# with --write; doc/benchmarks_consolidation_fast.md for SCENE=fast).
 # Usage: bash benchmarks/consolidation.sh [N] [--write]   (after scripts/hfpd.sh;
-#        HFPD=/path/to/hfpd times another build)
+#        HFPD=/path/to/hfpd times another build; SCENE=fast times
+#        prm/consolidation_1d_fast.prm, the same column with a hybrid solid)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
@@ -19,9 +20,10 @@ hfpd=${HFPD:-./build/hfpd}
 runs=${1:-5}
 work=$(mktemp -d)
 machine="$(lscpu | sed -n 's/^Model name: *//p' | head -1), $(nproc) cores, $(free -g | awk '/Mem:/{print $2}') GiB"
-sed -e "s|set Output directory = hfpd-results/consolidation_1d|set Output directory = $work/out|" \
+name=consolidation_1d${SCENE:+_$SCENE}
+sed -e "s|set Output directory = hfpd-results/$name|set Output directory = $work/out|" \
     -e 's/set Output interval = 20/set Output interval = 20\n  set Timing = true/' \
-    prm/consolidation_1d.prm > "$work/ex1.prm"
+    "prm/$name.prm" > "$work/ex1.prm"
 for r in $(seq "$runs"); do
   for ranks in 1 2; do
     start=$(date +%s.%N)
@@ -30,9 +32,9 @@ for r in $(seq "$runs"); do
     echo "process $(python3 -c "print($end - $start)")" >> "$work/run_${ranks}_$r.log"
   done
 done
-python3 - "$work" "$runs" "$machine" "$(git rev-parse --short HEAD)" > "$work/table.md" <<'PY'
+python3 - "$work" "$runs" "$machine" "$(git rev-parse --short HEAD)" "$name" > "$work/table.md" <<'PY'
 import re, statistics, sys
-work, runs, machine, commit = sys.argv[1], int(sys.argv[2]), sys.argv[3], sys.argv[4]
+work, runs, machine, commit, name = sys.argv[1], int(sys.argv[2]), sys.argv[3], sys.argv[4], sys.argv[5]
 rows = [("whole run (hfpd's wall time)", r"^Wall time: ([0-9.]+) s"),
         ("process, launch to exit", r"^process ([0-9.]+)"),
         ("u-p steps (101 solves incl. the undrained one)", r"^\| consolidation step \(u-p solve\) +\| +\d+ \| +([0-9.]+)s"),
@@ -49,7 +51,7 @@ def values(ranks, pattern):
     return out
 first = open(f"{work}/run_1_1.log").read()
 system = re.search(r"^u-p system: (.*)$", first, re.M)
-print(f"Ex. 1, `prm/consolidation_1d.prm` ({system.group(1) if system else '?'}); "
+print(f"Ex. 1, `prm/{name}.prm` ({system.group(1) if system else '?'}); "
       f"{runs} runs each on 1 and 2 ranks, interleaved; commit {commit}; {machine}.")
 print()
 print("| | 1 rank: min | 1 rank: median | 2 ranks: min | 2 ranks: median |")
@@ -63,6 +65,6 @@ print(f"Accuracy in the same runs: {worst.group(1) if worst else '?'}")
 PY
 cat "$work/table.md"
 if [ "${2:-}" = "--write" ]; then
-  { echo "# Benchmark: Ex. 1 wall time"; echo; echo "Made by \`bash benchmarks/consolidation.sh $runs --write\`."; echo; cat "$work/table.md"; } > doc/benchmarks_consolidation.md
+  { echo "# Benchmark: Ex. 1 wall time"; echo; echo "Made by \`${SCENE:+SCENE=$SCENE }bash benchmarks/consolidation.sh $runs --write\`."; echo; cat "$work/table.md"; } > "doc/benchmarks_consolidation${SCENE:+_$SCENE}.md"
 fi
 rm -rf "$work"
