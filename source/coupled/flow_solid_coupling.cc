@@ -138,11 +138,12 @@ namespace hfpd
     // The skeleton's whole fluid content (BiotCouplingMatrix::
     // account_content): u^n's content under this step's coefficients less
     // the content accounted at the end of the last step.
-    const bool                whole_content = coupling.counts_cut_cells();
-    const std::vector<double> no_displacement(solid.displacement().size(), 0.);
+    const bool                    whole_content = coupling.counts_cut_cells();
+    std::vector<double>           no_displacement;
     TrilinosWrappers::MPI::Vector u_whole;
     if (whole_content)
       {
+        no_displacement.assign(solid.displacement().size(), 0.);
         u_whole.reinit(du);
         solid.displacement_change(no_displacement, u_whole);
         biot.content_jump(u_whole, content_jump);
@@ -389,12 +390,16 @@ namespace hfpd
       }
     checkpoint.value("coupling/broke last step", broke_last_step);
     // The whole fluid content the flow accounted ('cut cells'), so that a
-    // resumed step takes up the same content jump.
+    // resumed step takes up the same content jump. It is a nodal integral,
+    // not a field: on a mesh refined since (more pressure DoFs) it is not
+    // interpolated but dropped, and that step has no jump.
     auto &content =
       (monolithic ? monolithic->biot_matrix() : biot).accounted_content();
-    bool has_content = content.size() > 0;
+    bool                    has_content = content.size() > 0;
+    types::global_dof_index n_dofs      = flow.dof_handler().n_dofs();
     checkpoint.value("coupling/has skeleton content", has_content);
-    if (has_content)
+    checkpoint.value("coupling/skeleton content DoFs", n_dofs);
+    if (has_content && n_dofs == flow.dof_handler().n_dofs())
       {
         if (!checkpoint.saving())
           content.reinit(flow.dof_handler().locally_owned_dofs(),

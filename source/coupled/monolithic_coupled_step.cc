@@ -284,11 +284,12 @@ namespace hfpd
     // The skeleton's whole fluid content (BiotCouplingMatrix::
     // account_content): u^n's under this step's coefficients less the
     // content accounted at the end of the last step.
-    const bool                whole_content = coupling.counts_cut_cells();
-    const std::vector<double> no_displacement(solid.displacement().size(), 0.);
+    const bool                    whole_content = coupling.counts_cut_cells();
+    std::vector<double>           no_displacement;
     TrilinosWrappers::MPI::Vector u_whole;
     if (whole_content)
       {
+        no_displacement.assign(solid.displacement().size(), 0.);
         const auto comm = solid.peridynamic_solid().communicator();
         content_jump.reinit(flow.dof_handler().locally_owned_dofs(), comm);
         u_whole.reinit(biot.displacement_dofs(), comm);

@@ -27,7 +27,7 @@ namespace hfpd
     // Changes whenever what a checkpoint holds changes: an older one is
     // refused rather than misread.
     const std::string  magic   = "hfpd checkpoint";
-    constexpr unsigned version = 2;
+    constexpr unsigned version = 3;
 
     // Sorts blocks of @p width keys of @p keys (with their @p values of
     // @p n_values each) and returns them.
