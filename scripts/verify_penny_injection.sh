@@ -5,7 +5,7 @@
 # toughness-dominated K-vertex solution (Savitski and Detournay 2002). Writes
 # doc/penny_injection_table.md and doc/figures/penny_injection.png.
 # Usage (after scripts/hfpd.sh builds hfpd):
-#   bash scripts/verify_penny_injection.sh          (the run; about 25 min)
+#   bash scripts/verify_penny_injection.sh          (the run; about 20 min)
 #   bash scripts/verify_penny_injection.sh --table  (the table from an earlier run)
 set -euo pipefail
 cd "$(dirname "$0")/.."
