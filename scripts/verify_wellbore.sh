@@ -23,6 +23,17 @@ hfpd=${HFPD:-./build/hfpd}
 mkdir -p "$results"
 runs="disc:0.02 disc:0.01 disc:0.005 disc:0.0025 ball:0.025 ball:0.0125
 cylinder:0.02 cylinder:0.01"
+# run NAME PRM DX [--set ...]: one run on 2 ranks, its log and wall time.
+run() {
+  local name=$1 prm=$2 dx=$3
+  shift 3
+  echo "== $name"
+  /usr/bin/time -f "%e" -o "$results/$name.time" \
+    mpirun -np 2 "$hfpd" "$prm" \
+    --set "Scene/Output directory = $results/$name" \
+    --set "Geometry/Grid spacing dx = $dx" \
+    --set "Output/Write VTU = false" "$@" > "$results/$name.log" < /dev/null
+}
 if [ "${1:-}" = "" ]; then
   for run in $runs; do
     shape=${run%%:*} dx=${run#*:}
@@ -44,15 +55,10 @@ if [ "${1:-}" = "" ]; then
     fi
     for correction in true false; do
       name=${shape}_${dx}_$correction
-      echo "== $name"
-      /usr/bin/time -f "%e" -o "$results/$name.time" \
-        mpirun -np 2 "$hfpd" "$prm" \
-        --set "Scene/Output directory = $results/$name" \
-        --set "Geometry/Grid spacing dx = $dx" \
+      run "$name" "$prm" "$dx" \
         --set "Geometry/Hole load correction = $correction" \
         --set "Solid boundary conditions/Layer thickness = $layer" \
-        --set "Output/Write VTU = false" "${extra[@]}" \
-        > "$results/$name.log" < /dev/null
+        "${extra[@]}"
       grep -E "wall \(mean" "$results/$name.log"
     done
   done
@@ -60,12 +66,7 @@ fi
 if [ "${1:-}" != --table ]; then
   for dx in 0.025 0.0125; do
     name=sphere_injection_$dx
-    echo "== $name"
-    /usr/bin/time -f "%e" -o "$results/$name.time" \
-      mpirun -np 2 "$hfpd" prm/sphere_injection.prm \
-      --set "Scene/Output directory = $results/$name" \
-      --set "Geometry/Grid spacing dx = $dx" \
-      --set "Output/Write VTU = false" > "$results/$name.log" < /dev/null
+    run "$name" prm/sphere_injection.prm "$dx"
     grep -E "Q0 t/\(C \+ V/K_w\) [0-9]" "$results/$name.log"
   done
 fi

@@ -136,18 +136,21 @@ namespace hfpd
         content_jump.reinit(volume);
       }
     // The skeleton's whole fluid content (BiotCouplingMatrix::
-    // account_content): u^n's content under this step's coefficients less
-    // the content accounted at the end of the last step.
-    const bool                    whole_content = coupling.counts_cut_cells();
-    std::vector<double>           no_displacement;
-    TrilinosWrappers::MPI::Vector u_whole;
-    if (whole_content)
-      {
-        no_displacement.assign(solid.displacement().size(), 0.);
-        u_whole.reinit(du);
-        solid.displacement_change(no_displacement, u_whole);
-        biot.content_jump(u_whole, content_jump);
-      }
+    // content_jump): the jump at the displacement the flow accounted last,
+    // u^n, or u^n less the lagged change @p lag where the flow lags the
+    // solid; zero unless the coefficients changed.
+    const bool whole_content = coupling.counts_cut_cells();
+    content_jump             = 0;
+    const auto take_content_jump =
+      [&](const TrilinosWrappers::MPI::Vector *lag) {
+        if (!whole_content || (!properties_changed && biot.has_content()))
+          return;
+        TrilinosWrappers::MPI::Vector accounted_at(du);
+        solid.whole_displacement(accounted_at);
+        if (lag)
+          accounted_at -= *lag;
+        biot.content_jump(accounted_at, content_jump);
+      };
     Report               report;
     const CouplingScheme scheme = prm.fluid_driven.coupling_scheme;
     if (scheme == CouplingScheme::staggered ||
@@ -159,14 +162,10 @@ namespace hfpd
         // left-hand side.
         solid.displacement_change(u_previous, du);
         biot.volume_change(du, volume);
+        take_content_jump(&du);
+        volume += content_jump;
         if (whole_content)
-          {
-            // The flow lags the solid by a step: it takes up u^n's content
-            // now, Q^T u^n - m (Q^T (u^n - u^{n-1}) while Q stays).
-            if (biot.accounted_content().size() > 0)
-              volume = content_jump;
-            biot.account_content(u_whole);
-          }
+          biot.add_content(volume);
         if (scheme == CouplingScheme::staggered)
           report.flow =
             flow.advance(time, dt, coupling, properties_changed, &volume);
@@ -191,7 +190,8 @@ namespace hfpd
     // p^{k+1} = p^k + omega_k (p~ - p^k), or Anderson's acceleration,
     // speeds up the contraction; it changes the iterates, not the
     // converged step.
-    const std::vector<double>     u_n = solid.displacement();
+    const std::vector<double> u_n = solid.displacement();
+    take_content_jump(nullptr); // at u^n, before the extrapolated guess
     TrilinosWrappers::MPI::Vector p_n(flow.pressure()), p_k(p_n);
     const IndexSet &owned_p = flow.dof_handler().locally_owned_dofs();
     TrilinosWrappers::MPI::Vector r(owned_p, comm), r_old(owned_p, comm),
@@ -334,10 +334,7 @@ namespace hfpd
     report.flow = fixed_stress.complete(time, dt, coupling, volume);
     report.flow.linear_iterations = flow_iterations;
     if (whole_content)
-      {
-        solid.displacement_change(no_displacement, u_whole);
-        biot.account_content(u_whole);
-      }
+      biot.add_content(volume);
     return report;
   }
 

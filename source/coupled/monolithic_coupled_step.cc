@@ -282,19 +282,18 @@ namespace hfpd
       biot.assemble(coupling);
     biot_assembled = true;
     // The skeleton's whole fluid content (BiotCouplingMatrix::
-    // account_content): u^n's under this step's coefficients less the
-    // content accounted at the end of the last step.
-    const bool                    whole_content = coupling.counts_cut_cells();
-    std::vector<double>           no_displacement;
-    TrilinosWrappers::MPI::Vector u_whole;
+    // content_jump): the jump at u^n, zero unless the coefficients changed.
+    const bool whole_content = coupling.counts_cut_cells();
     if (whole_content)
       {
-        no_displacement.assign(solid.displacement().size(), 0.);
         const auto comm = solid.peridynamic_solid().communicator();
         content_jump.reinit(flow.dof_handler().locally_owned_dofs(), comm);
-        u_whole.reinit(biot.displacement_dofs(), comm);
-        solid.displacement_change(no_displacement, u_whole);
-        biot.content_jump(u_whole, content_jump);
+        if (properties_changed || !biot.has_content())
+          {
+            TrilinosWrappers::MPI::Vector u_n(biot.displacement_dofs(), comm);
+            solid.whole_displacement(u_n);
+            biot.content_jump(u_n, content_jump);
+          }
       }
     // A new step length changes the fluid block S + theta dt H only: the
     // old factors are tried as a chord iteration too, and undone where
@@ -326,10 +325,7 @@ namespace hfpd
     report.flow = flow_step.complete(p, time, dt, coupling, volume);
     report.flow.linear_iterations = report.iterations;
     if (whole_content)
-      {
-        solid.displacement_change(no_displacement, u_whole);
-        biot.account_content(u_whole);
-      }
+      biot.add_content(volume);
     return report;
   }
 
@@ -534,8 +530,7 @@ namespace hfpd
             // the fluid volume the skeleton holds in total, Q^T u, keeps
             // the fluid row's reference finite.
             TrilinosWrappers::MPI::Vector held(volume);
-            solid.displacement_change(std::vector<double>(u_old.size(), 0.),
-                                      du);
+            solid.whole_displacement(du);
             biot.volume_change(du, held);
             solid.displacement_change(u_old, du);
             reference_u = std::max(norm_u, load_u);

@@ -148,25 +148,18 @@ namespace hfpd
 
   template <int dim>
   void
-  BiotCouplingMatrix<dim>::account_content(
-    const TrilinosWrappers::MPI::Vector &u)
-  {
-    content.reinit(dofs.locally_owned_dofs(), dofs.get_communicator());
-    volume_change(u, content);
-  }
-
-  template <int dim>
-  void
   BiotCouplingMatrix<dim>::content_jump(
-    const TrilinosWrappers::MPI::Vector &u,
-    TrilinosWrappers::MPI::Vector       &jump) const
+    const TrilinosWrappers::MPI::Vector &u_a,
+    TrilinosWrappers::MPI::Vector       &jump)
   {
-    if (content.size() == 0)
+    if (!has_content())
       {
+        content.reinit(dofs.locally_owned_dofs(), dofs.get_communicator());
+        volume_change(u_a, content);
         jump = 0;
         return;
       }
-    volume_change(u, jump);
+    volume_change(u_a, jump);
     jump -= content;
   }
 

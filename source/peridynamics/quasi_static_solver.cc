@@ -556,6 +556,17 @@ namespace hfpd
     du.compress(VectorOperation::insert);
   }
 
+  template <int dim>
+  void
+  QuasiStaticSolver<dim>::whole_displacement(
+    TrilinosWrappers::MPI::Vector &whole) const
+  {
+    for (std::size_t i = 0; i < solid.n_owned_nodes(); ++i)
+      for (unsigned int d = 0; d < dim; ++d)
+        whole[dim * solid.global_index[i] + d] = u[dim * i + d];
+    whole.compress(VectorOperation::insert);
+  }
+
   template class QuasiStaticSolver<2>;
   template class QuasiStaticSolver<3>;
 } // namespace hfpd

@@ -84,10 +84,8 @@ main(int argc, char **argv)
   report("the same properties again");
 
   TrilinosWrappers::MPI::Vector jump(change);
-  biot.content_jump(du, jump);
-  log << "before any account_content(): |jump| = " << jump.l2_norm()
-      << std::endl;
-  biot.account_content(du);
+  biot.content_jump(du, jump); // the first: accounts m = Q^T u, no jump
+  log << "the first content_jump(): |jump| = " << jump.l2_norm() << std::endl;
   owned_damage = 0;
   damage       = owned_damage;
   setup.coupling.update(dofs, &damage);

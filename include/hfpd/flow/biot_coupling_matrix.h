@@ -58,24 +58,38 @@ namespace hfpd
     /// cell whose alpha rises to 1 as a crack cuts it takes up the opening
     /// it had before (the elastic opening ahead of the tip) as well as the
     /// opening to come; the incremental alpha_new Q^T du alone lost that,
-    /// 0.3 of the injected volume on prm/penny_injection.prm. A step's
-    /// volume change is then Q^T du + content_jump(u^n), with
-    /// account_content(u^{n+1}) at its end.
+    /// 0.3 of the injected volume on prm/penny_injection.prm. The content
+    /// the flow has accounted, m, is kept: a step's volume change is
+    /// Q^T du + the jump Q^T u_a - m, u_a the whole displacement m was
+    /// accounted at (u^n; u^{n-1} where the flow lags the solid), and the
+    /// jump is zero unless the coefficients changed since; add_content()
+    /// then adds the step's volume change to m.
     ///
-    /// Remember m = Q^T @p u (the whole displacement, laid out as du) as
-    /// the content the flow has accounted.
-    void
-    account_content(const TrilinosWrappers::MPI::Vector &u);
+    /// Whether there is an m (false at the first step and on a new mesh).
+    bool
+    has_content() const
+    {
+      return content.size() > 0;
+    }
 
-    /// @p jump = Q^T @p u - the accounted content: what the Biot
-    /// coefficients changed since account_content() add at @p u. Zero
-    /// before the first account_content() (a first step, or a new mesh).
+    /// The jump at @p u_a (the whole displacement, laid out as du) into
+    /// @p jump; without an m yet, m = Q^T @p u_a and the jump is zero.
+    /// Needed only where has_content() is false or the coefficients
+    /// changed: the jump is zero otherwise.
     void
-    content_jump(const TrilinosWrappers::MPI::Vector &u,
-                 TrilinosWrappers::MPI::Vector       &jump) const;
+    content_jump(const TrilinosWrappers::MPI::Vector &u_a,
+                 TrilinosWrappers::MPI::Vector       &jump);
+
+    /// m += @p volume_change, the step's whole volume change (its jump
+    /// included).
+    void
+    add_content(const TrilinosWrappers::MPI::Vector &volume_change)
+    {
+      content += volume_change;
+    }
 
     /// The accounted content, for checkpoints: per owned pressure DoF,
-    /// empty before the first account_content(); reinit it to the owned
+    /// empty before the first content_jump(); reinit it to the owned
     /// pressure DoFs before loading into it.
     TrilinosWrappers::MPI::Vector &
     accounted_content()
@@ -146,7 +160,7 @@ namespace hfpd
     // every cell at every step was 16 % of Ex. 5's run time).
     std::vector<double>             assembled_alpha;
     std::vector<FullMatrix<double>> unit_matrices;
-    /// account_content()'s m.
+    /// The accounted content m.
     TrilinosWrappers::MPI::Vector content;
   };
 } // namespace hfpd

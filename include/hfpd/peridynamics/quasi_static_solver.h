@@ -243,6 +243,10 @@ namespace hfpd
     displacement_change(const std::vector<double>     &u_old,
                         TrilinosWrappers::MPI::Vector &du) const;
 
+    /// @p u = displacement(), laid out as displacement_change()'s @p du.
+    void
+    whole_displacement(TrilinosWrappers::MPI::Vector &u) const;
+
     /// Frozen components (prescribed, or on a detached node), dim per local
     /// node.
     const std::vector<bool> &
